@@ -1,0 +1,140 @@
+# softrast: one hand-written GNU Makefile.
+#   make [all]      library, command-line tool, examples
+#   make lib        build/libsoftrast.a and build/libsoftrast.so
+#   make test       build and run every cmocka suite (SAN=1: under ASan+UBSan)
+#   make examples   build the example programs
+#   make demo       render the example gallery into out/
+#   make bench      accuracy, effects and speed benchmarks into out/bench/
+#   make fuzz       run each fuzz target for FUZZ_SECONDS (clang + libFuzzer)
+#   make determinism  same scene at -O0 and -O2, bytes compared
+#   make install    PREFIX=/usr/local DESTDIR= : headers, libraries, softrast.pc, softrast
+#   make clean
+# Knobs: CC, CFLAGS, SAN=1, PREFIX, DESTDIR, OPT.
+
+CC      ?= cc
+PREFIX  ?= /usr/local
+DESTDIR ?=
+OPT     ?= -O2
+CFLAGS  ?=
+SAN     ?= 0
+
+VERSION := 1.0.0
+SOMAJOR := 1
+
+BUILD := build
+ifeq ($(SAN),1)
+BUILD := build/san
+SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+OPT := -O1 -g
+endif
+
+WARN := -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes \
+        -Wmissing-prototypes -Wdouble-promotion -Wfloat-conversion -Wvla \
+        -Wformat=2 -Wundef
+# Tests and examples print floats through printf: no -Wdouble-promotion there.
+WARN_APP := -Wall -Wextra -Wpedantic -Werror -Wshadow -Wvla -Wundef
+STD := -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off -fno-fast-math -pthread
+
+STB_HEADER := /usr/include/stb/stb_image_write.h
+CMOCKA_HEADER := /usr/include/cmocka.h
+
+LIB_CFLAGS := $(STD) $(OPT) -fPIC $(WARN) -Iinclude -Isrc $(SANFLAGS) $(CFLAGS)
+APP_CFLAGS := $(STD) $(OPT) $(WARN_APP) -Iinclude -Isrc $(SANFLAGS) $(CFLAGS)
+LDLIBS := -lm -pthread
+
+LIB_SRC := $(sort $(wildcard src/*.c src/lighting/*.c))
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
+CLI_SRC := $(sort $(wildcard src/cli/*.c))
+TEST_SRC := $(sort $(wildcard tests/test_*.c))
+TEST_SUPPORT := $(sort $(wildcard tests/support/*.c))
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+EXAMPLE_SRC := $(sort $(wildcard examples/*.c))
+EXAMPLE_BIN := $(EXAMPLE_SRC:examples/%.c=$(BUILD)/examples/%)
+BENCH_SRC := $(sort $(wildcard tests/bench/*.c))
+BENCH_BIN := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
+
+STATIC := $(BUILD)/libsoftrast.a
+SHARED := $(BUILD)/libsoftrast.so
+CLI := $(BUILD)/softrast
+
+.PHONY: all lib test examples demo bench install clean deps-stb deps-cmocka fuzz determinism
+.DELETE_ON_ERROR:
+
+all: lib $(if $(CLI_SRC),$(CLI)) examples
+
+lib: $(STATIC) $(SHARED)
+
+deps-stb:
+	@tools/need-package.sh libstb-dev $(STB_HEADER)
+deps-cmocka:
+	@tools/need-package.sh libcmocka-dev $(CMOCKA_HEADER)
+
+$(BUILD)/.deps-stb:
+	@tools/need-package.sh libstb-dev $(STB_HEADER)
+	@mkdir -p $(@D) && touch $@
+
+$(BUILD)/obj/%.o: %.c $(BUILD)/.deps-stb
+	@mkdir -p $(@D)
+	$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
+
+$(STATIC): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(LIB_OBJ)
+	$(CC) -shared -Wl,-soname,libsoftrast.so.$(SOMAJOR) $(SANFLAGS) -o $@ $^ $(LDLIBS)
+
+$(CLI): $(CLI_SRC) $(STATIC)
+	$(CC) $(APP_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDLIBS)
+
+$(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(STATIC) | deps-cmocka
+	@mkdir -p $(@D)
+	$(CC) $(APP_CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT) $(STATIC) -lcmocka $(LDLIBS)
+
+$(BUILD)/examples/%: examples/%.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(APP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS)
+
+$(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(APP_CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT) $(STATIC) $(LDLIBS)
+
+examples: $(EXAMPLE_BIN)
+
+# Every suite runs even when one fails; the target fails if any did.
+test: deps-cmocka $(TEST_BIN) $(if $(CLI_SRC),$(CLI))
+	@mkdir -p out/test-failures
+	@fail=0; for t in $(TEST_BIN); do \
+	    echo "== $$t"; \
+	    SOFTRAST_BUILD=$(BUILD) $$t || fail=1; \
+	done; \
+	if [ $$fail = 0 ]; then echo "== all test suites passed ($(words $(TEST_BIN)))"; \
+	else echo "== SOME TEST SUITES FAILED (images in out/test-failures/)"; exit 1; fi
+
+demo: $(EXAMPLE_BIN) $(if $(CLI_SRC),$(CLI))
+	@mkdir -p out
+	@for e in $(EXAMPLE_BIN); do $$e out || exit 1; done
+	@if [ -x tools/render-scenes.sh ] && [ -x $(CLI) ]; then tools/render-scenes.sh $(CLI) out/scenes; fi
+	@echo "demo: the gallery is in $(CURDIR)/out/"
+
+bench: $(BENCH_BIN)
+	@mkdir -p out/bench
+	@for b in $(BENCH_BIN); do $$b out/bench || exit 1; done
+	@echo "bench: results in $(CURDIR)/out/bench/"
+
+install: lib $(if $(CLI_SRC),$(CLI))
+	install -d $(DESTDIR)$(PREFIX)/include/softrast $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin
+	install -m 644 include/softrast.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 include/softrast/*.h $(DESTDIR)$(PREFIX)/include/softrast/
+	install -m 644 $(STATIC) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/libsoftrast.so.$(VERSION)
+	ln -sf libsoftrast.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libsoftrast.so.$(SOMAJOR)
+	ln -sf libsoftrast.so.$(SOMAJOR) $(DESTDIR)$(PREFIX)/lib/libsoftrast.so
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' tools/softrast.pc.in \
+	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/softrast.pc
+	$(if $(CLI_SRC),install -m 755 $(CLI) $(DESTDIR)$(PREFIX)/bin/)
+
+clean:
+	rm -rf build out
+
+-include $(LIB_OBJ:.o=.d)

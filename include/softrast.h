@@ -1,0 +1,20 @@
+/* softrast: a CPU software rasterizer that is exact, fast and honest about
+ * its trade-offs. This umbrella header includes every module. */
+#ifndef SOFTRAST_H
+#define SOFTRAST_H
+
+#define SOFTRAST_VERSION_MAJOR 1
+#define SOFTRAST_VERSION_MINOR 0
+#define SOFTRAST_VERSION_PATCH 0
+#define SOFTRAST_VERSION "1.0.0"
+
+#include "softrast/result.h"
+#include "softrast/math.h"
+#include "softrast/context.h"
+#include "softrast/mesh.h"
+#include "softrast/scene.h"
+#include "softrast/lighting.h"
+#include "softrast/render.h"
+#include "softrast/image.h"
+
+#endif

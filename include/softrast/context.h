@@ -1,0 +1,51 @@
+/* softrast/context.h: the explicit state every call goes through.
+ *
+ * There is no global state in softrast. A context owns the allocator, the
+ * worker threads and the last error message; everything else (framebuffers,
+ * meshes) is created through one and must be destroyed before it.
+ * A context may be used by one thread at a time.
+ */
+#ifndef SOFTRAST_CONTEXT_H
+#define SOFTRAST_CONTEXT_H
+
+#include <stddef.h>
+#include "result.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Allocator hook, realloc-like contract:
+ *   ptr == NULL, size > 0   allocate size bytes (alignment as malloc)
+ *   ptr != NULL, size > 0   resize, keeping the contents; NULL on failure
+ *                           leaves ptr valid
+ *   size == 0               free ptr (NULL is a no-op) and return NULL
+ * It must not call back into softrast. */
+typedef void *(*sr_alloc_fn)(void *user, void *ptr, size_t size);
+
+typedef struct sr_context_desc {
+    sr_alloc_fn alloc;  /* default (NULL): the C library's realloc/free */
+    void *alloc_user;   /* passed to alloc unchanged */
+    int threads;        /* worker threads for drawing; 0 = one per online
+                           core; 1 = draw on the calling thread only.
+                           Images do not depend on this value. */
+} sr_context_desc;
+
+typedef struct sr_context sr_context;
+
+/* Creates a context. desc may be NULL (all defaults). On failure *out is
+ * NULL. Errors: SR_ERR_NULL (out), SR_ERR_RANGE (threads < 0 or > 256),
+ * SR_ERR_NOMEM. */
+sr_result sr_context_create(const sr_context_desc *desc, sr_context **out);
+/* Destroys ctx; NULL is a harmless no-op. */
+void sr_context_destroy(sr_context *ctx);
+/* The detail of the last error raised through ctx ("" when none). The text
+ * stays valid until the next failing call on ctx. NULL ctx gives "". */
+const char *sr_context_errmsg(const sr_context *ctx);
+/* The resolved thread count (desc.threads with 0 replaced). */
+int sr_context_threads(const sr_context *ctx);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

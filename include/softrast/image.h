@@ -1,0 +1,48 @@
+/* softrast/image.h: writing and reading images.
+ *
+ * PPM (binary P6) needs nothing; PNG goes through stb_image_write. Images
+ * are 8-bit RGB or RGBA, row-major, top row first.
+ */
+#ifndef SOFTRAST_IMAGE_H
+#define SOFTRAST_IMAGE_H
+
+#include <stdint.h>
+#include "context.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct sr_image {
+    int width, height;
+    int channels;             /* 3 (RGB) or 4 (RGBA) */
+    uint8_t *pixels;          /* width*height*channels; owned by the image */
+    sr_context *ctx;
+} sr_image;
+
+/* Writes width*height pixels of `channels` (3 or 4; alpha is dropped for
+ * PPM) bytes each. Errors: SR_ERR_NULL, SR_ERR_SIZE, SR_ERR_INVALID
+ * (channels), SR_ERR_IO (with the path and errno text in the message). */
+sr_result sr_image_write_ppm(sr_context *ctx, const char *path, int width, int height, int channels, const uint8_t *pixels);
+sr_result sr_image_write_png(sr_context *ctx, const char *path, int width, int height, int channels, const uint8_t *pixels);
+/* Picks PPM or PNG from the path's extension (.ppm, .png; case-insensitive);
+ * SR_ERR_INVALID for any other. */
+sr_result sr_image_write(sr_context *ctx, const char *path, int width, int height, int channels, const uint8_t *pixels);
+/* Encodes P6 into memory: *out (allocated through ctx, free with
+ * sr_image_free_buffer) of *out_size bytes. */
+sr_result sr_image_encode_ppm(sr_context *ctx, int width, int height, int channels, const uint8_t *pixels, uint8_t **out, size_t *out_size);
+void sr_image_free_buffer(sr_context *ctx, void *buffer);
+
+/* Reads a binary PPM (P6, maxval 1..255; comments allowed in the header)
+ * into an RGB image. Errors: SR_ERR_IO, SR_ERR_PARSE (with the reason),
+ * SR_ERR_SIZE (absurd dimensions), SR_ERR_NOMEM. */
+sr_result sr_image_read_ppm(sr_context *ctx, const char *path, sr_image *out);
+/* The same from memory. */
+sr_result sr_image_decode_ppm(sr_context *ctx, const uint8_t *data, size_t size, sr_image *out);
+/* Frees out->pixels and zeroes the struct; NULL is a no-op. */
+void sr_image_release(sr_image *img);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

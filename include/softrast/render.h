@@ -1,0 +1,150 @@
+/* softrast/render.h: framebuffers, the draw call, its plan and statistics.
+ *
+ * sr_draw runs one mesh through the pipeline (docs/architecture.md):
+ *   plan -> vertex -> clip -> setup -> raster -> fragment -> output
+ * into a framebuffer, lit by a scene. The result depends only on the inputs,
+ * never on the thread count.
+ */
+#ifndef SOFTRAST_RENDER_H
+#define SOFTRAST_RENDER_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include "context.h"
+#include "math.h"
+#include "mesh.h"
+#include "scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- framebuffer ---- */
+
+#define SR_MAX_FRAMEBUFFER_SIZE 32768 /* per side */
+
+typedef struct sr_framebuffer_desc {
+    int width, height;        /* 1 .. SR_MAX_FRAMEBUFFER_SIZE */
+    bool float_color;         /* also keep a linear float RGB target (what
+                                 accuracy measurements read); default off */
+} sr_framebuffer_desc;
+
+/* Fields are read-only for callers; pixels may be read (and written) freely.
+ * Row-major, top row first, no padding. */
+typedef struct sr_framebuffer {
+    sr_context *ctx;
+    int width, height;
+    uint8_t *rgba8;           /* width*height*4: R, G, B, A */
+    float *color;             /* width*height*3 linear RGB in [0,1], or NULL */
+    float *depth;             /* width*height reversed depth: 1 = near plane,
+                                 0 = far plane and the cleared value */
+} sr_framebuffer;
+
+/* Errors: SR_ERR_NULL, SR_ERR_SIZE (width/height outside 1..32768),
+ * SR_ERR_OVERFLOW (byte count overflows size_t), SR_ERR_NOMEM. */
+sr_result sr_framebuffer_create(sr_context *ctx, const sr_framebuffer_desc *desc, sr_framebuffer **out);
+void sr_framebuffer_destroy(sr_framebuffer *fb); /* NULL is a no-op */
+/* Sets every pixel to color (alpha 1; NaN -> 0, clamped to [0,1]) and depth
+ * to the far value 0. */
+void sr_framebuffer_clear(sr_framebuffer *fb, sr_vec3 color);
+
+/* Deterministic float -> 8-bit conversion (NaN and <= 0 -> 0, >= 1 -> 255,
+ * else round(c * 255)); the only conversion the library uses. */
+uint8_t sr_unorm8(float c);
+
+/* ---- draw state ---- */
+
+typedef enum sr_shading {
+    SR_SHADING_GOURAUD = 0,   /* default: light the vertices, interpolate colour */
+    SR_SHADING_FLAT,          /* light once per triangle: face normal at the
+                                 centroid (not GL's provoking vertex) */
+    SR_SHADING_PHONG,         /* interpolate normal and position, renormalise,
+                                 light every pixel */
+    SR_SHADING_UNLIT,         /* no lighting: vertex colours (or the material
+                                 diffuse) interpolated */
+    SR_SHADING_COUNT
+} sr_shading;
+
+typedef enum sr_cull {
+    SR_CULL_BACK = 0,         /* default */
+    SR_CULL_NONE,
+    SR_CULL_FRONT
+} sr_cull;
+
+typedef enum sr_depth_func {
+    SR_DEPTH_LESS = 0,        /* default: passes when nearer than stored */
+    SR_DEPTH_LEQUAL,          /* nearer or equal */
+    SR_DEPTH_ALWAYS           /* no depth test */
+} sr_depth_func;
+
+typedef enum sr_interp {
+    SR_INTERP_PERSPECTIVE = 0,/* default: perspective-correct varyings */
+    SR_INTERP_AFFINE          /* screen-linear (classic Gouraud, GL's old
+                                 "fastest" hint): an accuracy knob */
+} sr_interp;
+
+typedef struct sr_draw_desc {
+    const sr_mesh *mesh;      /* required */
+    sr_mat4 model;            /* object -> world; all-zero means identity */
+    const sr_material *material; /* NULL: sr_material_default() */
+    sr_shading shading;
+    sr_cull cull;
+    bool front_cw;            /* true: clockwise triangles are front faces */
+    sr_depth_func depth_func;
+    bool no_depth_write;      /* true: test but never write depth */
+    sr_interp interp;
+    bool no_renormalize;      /* Phong: use the interpolated normal as is
+                                 (accuracy knob; falls back to the face normal
+                                 only when it is zero) */
+    int subpixel_bits;        /* fixed-point precision, 1..8; 0 = 8 */
+    bool clamp_vertex_colors; /* Gouraud: clamp vertex colours to [0,1]
+                                 before interpolation (GL 2.14.6); default
+                                 off: interpolate unclamped, clamp per pixel */
+    bool force_general;       /* run the general path even where a
+                                 specialised one exists (same result) */
+} sr_draw_desc;
+
+/* ---- statistics ---- */
+
+typedef struct sr_stats {
+    /* geometry */
+    uint64_t vertices_in;       /* vertices transformed (once per draw each) */
+    uint64_t vertices_lit;      /* lighting evaluations at vertices (Gouraud) */
+    uint64_t triangles_in;
+    uint64_t triangles_rejected;/* non-finite positions or indices out of range */
+    uint64_t triangles_clipped; /* needed clipping (against near/far/guard band) */
+    uint64_t triangles_outside; /* entirely outside the view volume */
+    uint64_t triangles_culled;  /* facing away (per cull mode) */
+    uint64_t triangles_degenerate; /* zero area after snapping */
+    uint64_t triangles_rasterized; /* sent to coverage (after clipping, the
+                                      pieces are counted) */
+    /* fragments */
+    uint64_t fragments_tested;  /* covered samples that reached the depth test */
+    uint64_t fragments_passed;  /* passed it */
+    uint64_t fragments_shaded;  /* whose colour was computed */
+    uint64_t faces_lit;         /* flat shading: lighting evaluations per face */
+    uint64_t pixels_lit;        /* Phong: lighting evaluations per pixel */
+    /* lighting work (the plan's skipping made visible) */
+    uint64_t light_evals[SR_LIGHT_KIND_COUNT]; /* model evals, by light kind */
+    uint64_t specular_evals;    /* evals that computed a specular term */
+    uint64_t attenuation_evals; /* attenuation formulas evaluated */
+    uint64_t spot_tests;        /* spot cone tests */
+    uint64_t varyings_interpolated; /* floats interpolated per fragment, summed */
+    int variant;                /* which raster variant ran (sr_variant_name) */
+} sr_stats;
+
+/* Draws draw->mesh into fb under scene. stats (may be NULL) is overwritten
+ * with this draw's counters.
+ * Errors (nothing is drawn): SR_ERR_NULL (ctx, fb, scene, draw, mesh),
+ * SR_ERR_INVALID (mesh without positions, fb from another context, bad
+ * enum), SR_ERR_NONFINITE (a NaN/Inf matrix, light or material value),
+ * SR_ERR_RANGE (subpixel_bits, a light's cut-off or k < 0), SR_ERR_NOMEM.
+ * Bad geometry (NaN vertices, indices out of range) is not an error: those
+ * triangles are rejected and counted, everything else draws. */
+sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, const sr_draw_desc *draw, sr_stats *stats);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,97 @@
+/* context.c: the context: allocator hook, thread count, last error.
+ * Everything that allocates goes through sr__malloc & co. here, so a test
+ * allocator that fails the Nth call reaches every out-of-memory path. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "internal.h"
+
+#include "threads.h"
+
+static void *default_alloc(void *user, void *ptr, size_t size)
+{
+    (void)user;
+    if (size == 0) {
+        free(ptr);
+        return NULL;
+    }
+    return realloc(ptr, size);
+}
+
+void *sr__malloc(sr_context *ctx, size_t size)
+{
+    return ctx->alloc(ctx->alloc_user, NULL, size ? size : 1);
+}
+
+void *sr__calloc(sr_context *ctx, size_t count, size_t size)
+{
+    size_t bytes;
+    if (!sr__mul_size(count, size, &bytes)) return NULL;
+    void *p = sr__malloc(ctx, bytes);
+    if (p) memset(p, 0, bytes);
+    return p;
+}
+
+void *sr__realloc(sr_context *ctx, void *ptr, size_t size)
+{
+    return ctx->alloc(ctx->alloc_user, ptr, size ? size : 1);
+}
+
+void sr__free(sr_context *ctx, void *ptr)
+{
+    if (ptr) ctx->alloc(ctx->alloc_user, ptr, 0);
+}
+
+sr_result sr__error(sr_context *ctx, sr_result code, const char *fmt, ...)
+{
+    if (ctx) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(ctx->errmsg, sizeof ctx->errmsg, fmt, ap);
+        va_end(ap);
+    }
+    return code;
+}
+
+static int online_cores(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1) return 1;
+    return n > 64 ? 64 : (int)n;
+}
+
+sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
+{
+    if (!out) return SR_ERR_NULL;
+    *out = NULL;
+    sr_context_desc d = desc ? *desc : (sr_context_desc){0};
+    if (d.threads < 0 || d.threads > 256) return SR_ERR_RANGE;
+    sr_alloc_fn alloc = d.alloc ? d.alloc : default_alloc;
+    sr_context *ctx = alloc(d.alloc_user, NULL, sizeof *ctx);
+    if (!ctx) return SR_ERR_NOMEM;
+    memset(ctx, 0, sizeof *ctx);
+    ctx->alloc = alloc;
+    ctx->alloc_user = d.alloc_user;
+    ctx->threads = d.threads ? d.threads : online_cores();
+    *out = ctx;
+    return SR_OK;
+}
+
+void sr_context_destroy(sr_context *ctx)
+{
+    if (!ctx) return;
+    sr__threadpool_destroy(ctx);
+    ctx->alloc(ctx->alloc_user, ctx, 0);
+}
+
+const char *sr_context_errmsg(const sr_context *ctx)
+{
+    return ctx ? ctx->errmsg : "";
+}
+
+int sr_context_threads(const sr_context *ctx)
+{
+    return ctx ? ctx->threads : 0;
+}

@@ -1,0 +1,66 @@
+/* support.c: see support.h. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "support.h"
+
+/* Block sizes are not known to a realloc-style hook, so we keep a header. */
+typedef struct { size_t size; max_align_t pad; } ts_header;
+
+void *ts_failing_alloc(void *user, void *ptr, size_t size)
+{
+    ts_alloc *a = user;
+    if (size == 0) {
+        if (ptr) {
+            a->live--;
+            free((ts_header *)ptr - 1);
+        }
+        return NULL;
+    }
+    a->calls++;
+    if (a->fail_at > 0 && a->calls == a->fail_at) return NULL;
+    ts_header *h = ptr ? (ts_header *)ptr - 1 : NULL;
+    ts_header *n = realloc(h, sizeof *n + size);
+    if (!n) return NULL;
+    if (!ptr) a->live++;
+    n->size = size;
+    return n + 1;
+}
+
+sr_context *ts_context(void)
+{
+    sr_context *ctx = NULL;
+    assert_int_equal(sr_context_create(&(sr_context_desc){.threads = 1}, &ctx), SR_OK);
+    return ctx;
+}
+
+void ts_dump(const sr_framebuffer *fb, const char *name)
+{
+    char path[512];
+    mkdir("out", 0777);
+    mkdir("out/test-failures", 0777);
+    snprintf(path, sizeof path, "out/test-failures/%s.ppm", name);
+    if (sr_image_write_ppm(fb->ctx, path, fb->width, fb->height, 4, fb->rgba8) == SR_OK)
+        fprintf(stderr, "  wrote %s\n", path);
+}
+
+const uint8_t *ts_px(const sr_framebuffer *fb, int x, int y)
+{
+    return fb->rgba8 + ((size_t)y * (size_t)fb->width + (size_t)x) * 4;
+}
+
+const char *ts_data(const char *rel)
+{
+    static char path[1024];
+    snprintf(path, sizeof path, "data/%s", rel);
+    return path;
+}
+
+void ts_assert_near_(double a, double b, double tol, const char *expr, const char *file, int line)
+{
+    if (!(fabs(a - b) <= tol)) {
+        fprintf(stderr, "%s:%d: %s = %.9g, expected %.9g (tolerance %.3g)\n", file, line, expr, a, b, tol);
+        _fail(file, line);
+    }
+}

@@ -1,0 +1,32 @@
+/* support.h: helpers shared by the cmocka suites (not part of the library). */
+#ifndef SOFTRAST_TEST_SUPPORT_H
+#define SOFTRAST_TEST_SUPPORT_H
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include "softrast.h"
+
+/* A context whose allocator can be told to fail: fail_at = N makes the Nth
+ * allocation from now fail (1-based); 0 never fails. live counts blocks. */
+typedef struct ts_alloc {
+    long calls;      /* allocations attempted (malloc and growing realloc) */
+    long fail_at;
+    long live;       /* blocks currently allocated */
+} ts_alloc;
+void *ts_failing_alloc(void *user, void *ptr, size_t size);
+
+/* Context with the default allocator; fails the test on error. */
+sr_context *ts_context(void);
+/* Writes fb's RGBA8 image to out/test-failures/<name>.ppm (for a person to
+ * look at after a failing comparison). */
+void ts_dump(const sr_framebuffer *fb, const char *name);
+/* Pixel access. */
+const uint8_t *ts_px(const sr_framebuffer *fb, int x, int y);
+/* Path of a file in the repository's data/ folder (tests run from the top). */
+const char *ts_data(const char *rel);
+/* Asserts |a - b| <= tol with a readable message. */
+#define ts_assert_near(a, b, tol) ts_assert_near_((double)(a), (double)(b), (double)(tol), #a, __FILE__, __LINE__)
+void ts_assert_near_(double a, double b, double tol, const char *expr, const char *file, int line);
+#endif
