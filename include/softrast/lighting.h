@@ -22,6 +22,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include "math.h"
+#include "result.h"
 #include "scene.h"
 
 #ifdef __cplusplus
@@ -97,6 +98,138 @@ typedef struct sr_lighting_model {
     int param_count;
     sr_lighting_eval_fn eval;
 } sr_lighting_model;
+
+/* ---- the library's models (src/lighting/<model>.c, one file each) ----
+ *
+ * Every model reads the material's colours: d_m = material->diffuse scales
+ * the diffuse term, s_m = material->specular the specular term, both times
+ * the light's diffuse/specular colour, so "material specular = 0" switches a
+ * model's highlight off as in GL. Parameters come from the material's
+ * model_params (NULL: the model's default_params); out-of-range or NaN
+ * parameter values are clamped into the descriptor's [min, max] at eval. */
+
+/* "lambert": diffuse = d_m d_l pos(n.l); no specular. Needs DIFFUSE. */
+extern const sr_lighting_model sr_lighting_lambert;
+/* "phong": Lambert diffuse + s_m s_l [n.l > 0] pos(r.v)^shininess with
+ * r = 2(n.l)n - l (Phong 1975). */
+extern const sr_lighting_model sr_lighting_phong;
+/* "blinn-phong": the GL fixed-function terms (GL 2.1 section 2.14.1), the
+ * default when material->model is NULL: Lambert diffuse +
+ * s_m s_l [n.l > 0] pos(n.h)^shininess, h = normalize(l + v). 0^0 is 0 as in
+ * Mesa: no highlight where n.h <= 0 even at shininess 0 (n.h > 0 with
+ * shininess 0 gives 1). */
+extern const sr_lighting_model sr_lighting_blinn_phong;
+/* "toon": cel bands on the Lambert term, optional hard highlight. */
+extern const sr_lighting_model sr_lighting_toon;
+/* "oren-nayar": rough diffuse (Oren & Nayar 1994), full or qualitative. */
+extern const sr_lighting_model sr_lighting_oren_nayar;
+/* "minnaert": limb darkening (Minnaert 1941). */
+extern const sr_lighting_model sr_lighting_minnaert;
+/* "cook-torrance": Beckmann microfacet specular + Lambert diffuse. */
+extern const sr_lighting_model sr_lighting_cook_torrance;
+/* "ward": anisotropic Gaussian specular (Ward 1992) + Lambert diffuse. */
+extern const sr_lighting_model sr_lighting_ward;
+
+/* ---- their parameter structs ----
+ * Each SR_*_PARAMS_DEFAULT is an initializer equal to the model's
+ * default_params: `sr_toon_params p = SR_TOON_PARAMS_DEFAULT;`. */
+
+/* Toon (cel) shading on I = pos(n.l). */
+typedef struct sr_toon_params {
+    float bands;          /* default 0: use the threshold table below.
+                             K >= 1: K uniform bands, q = ceil(I K) / K for
+                             I > 0 (ceil, not floor, so that I = 1 cannot
+                             open an extra band and the top band is 1).
+                             Rounded to an integer; [0, 64]. */
+    float thresholds[3];  /* default (0.3, 0.6, 0.9): ascending t1, t2, t3.
+                             q = I > t3 ? c3 : I > t2 ? c2 : I > t1 ? c1 :
+                             base (strict >: a value on a threshold takes the
+                             lower band). [0, 1]. */
+    float levels[3];      /* default (0.45, 0.75, 1.0): c1, c2, c3. [0, 1] */
+    float base;           /* default 0.15: c0, the level for 0 < I <= t1.
+                             I = 0 (unlit side) is always 0. [0, 1] */
+    float highlight;      /* default 0.5: hard highlight where
+                             pos(n.h)^shininess > highlight: specular =
+                             s_m s_l (a flat disc). >= 1 switches it off.
+                             [0, 1]. */
+} sr_toon_params;
+#define SR_TOON_PARAMS_DEFAULT { 0.0f, {0.3f, 0.6f, 0.9f}, {0.45f, 0.75f, 1.0f}, 0.15f, 0.5f }
+
+/* Oren-Nayar rough diffuse. */
+typedef struct sr_oren_nayar_params {
+    float sigma;          /* default 0.3: standard deviation of the facet
+                             slope angle, in RADIANS; 0 gives Lambert.
+                             [0, 1.5707964]. */
+    float full;           /* default 0: the qualitative A/B model (Oren &
+                             Nayar 1994's "qualitative model"; pbrt-v3
+                             OrenNayar). 1: the full model, direct term
+                             with C1, C2, C3 plus the interreflection term
+                             (as in wdas/brdf orennayar.brdf and Mitsuba
+                             roughdiffuse), clamped at 0. [0, 1], read as
+                             a switch at 0.5. */
+} sr_oren_nayar_params;
+#define SR_OREN_NAYAR_PARAMS_DEFAULT { 0.3f, 0.0f }
+
+/* Minnaert limb darkening. */
+typedef struct sr_minnaert_params {
+    float k;              /* default 0.8: the exponent; 1 gives Lambert,
+                             > 1/2 darkens towards the limb, 1/2 is the flat
+                             full-Moon disc. [0, 8]. */
+} sr_minnaert_params;
+#define SR_MINNAERT_PARAMS_DEFAULT { 0.8f }
+
+/* Cook-Torrance microfacet specular. */
+typedef struct sr_cook_torrance_params {
+    float roughness;      /* default 0.3: Beckmann RMS facet slope m; clamped
+                             to >= 1e-3 at eval (pbrt-v3). [0, 1]. */
+    sr_vec3 f0;           /* default (0.04, 0.04, 0.04): Fresnel reflectance
+                             at normal incidence per channel (dielectric
+                             ~0.04; metals coloured, e.g. gold
+                             (1.0, 0.71, 0.29)). [0, 1]. */
+    float fresnel;        /* default 0: Schlick (1994). 1: the full
+                             unpolarised dielectric Fresnel of Cook &
+                             Torrance 1982 with eta derived per channel from
+                             f0, eta = (1 + sqrt f0)/(1 - sqrt f0) (CT82's own
+                             recipe for measured metals). [0, 1], a switch at
+                             0.5. */
+} sr_cook_torrance_params;
+#define SR_COOK_TORRANCE_PARAMS_DEFAULT { 0.3f, {0.04f, 0.04f, 0.04f}, 0.0f }
+
+/* Ward anisotropic specular. */
+typedef struct sr_ward_params {
+    float alpha_x;        /* default 0.3: RMS slope along the tangent;
+                             clamped to >= 1e-3 at eval. [0, 1]. */
+    float alpha_y;        /* default 0.1: RMS slope along the bitangent
+                             (n x t). Equal alphas: isotropic. [0, 1]. */
+    sr_vec3 tangent;      /* default (0,0,0): use the surface tangent T.
+                             Non-zero: a fixed EYE-SPACE direction used
+                             instead (for meshes without tangents),
+                             projected onto the tangent plane at each point;
+                             where it is parallel to N a frame is built from
+                             N alone. [-1, 1]. */
+} sr_ward_params;
+#define SR_WARD_PARAMS_DEFAULT { 0.3f, 0.1f, {0.0f, 0.0f, 0.0f} }
+
+/* ---- registry ---- */
+
+/* The library's model with this name ("lambert", "phong", "blinn-phong",
+ * "toon", "oren-nayar", "minnaert", "cook-torrance", "ward"); NULL for NULL
+ * or an unknown name. Exact, case-sensitive match. */
+const sr_lighting_model *sr_lighting_find(const char *name);
+/* All library models in the order above; *count (may be NULL) receives how
+ * many. The array is static and never NULL. */
+const sr_lighting_model *const *sr_lighting_models(int *count);
+/* The descriptor of model's parameter `name`; NULL for NULL arguments, a
+ * model without parameters or an unknown name. */
+const sr_lighting_param *sr_lighting_param_find(const sr_lighting_model *model, const char *name);
+/* Sets parameter `name` of a params struct of `model` (params_size bytes
+ * the caller owns, typically a copy of default_params) from `count` floats,
+ * which must equal the descriptor's components.
+ * Errors: SR_ERR_NULL (model, params, name or values NULL), SR_ERR_INVALID
+ * (unknown name or wrong count), SR_ERR_NONFINITE, SR_ERR_RANGE (a value
+ * outside [min, max]); params is unchanged on error. */
+sr_result sr_lighting_param_set(const sr_lighting_model *model, void *params, const char *name,
+                                const float *values, int count);
 
 #ifdef __cplusplus
 }
