@@ -87,9 +87,9 @@ static sr_light_terms cook_torrance_eval(const sr_surface *s, const sr_light_sam
     sr_light_terms t;
     t.diffuse = sr__lighting_lambert(s, l);
     t.specular = sr_v3(0.0f, 0.0f, 0.0f);
-    float n_dot_l = fminf(l->n_dot_l, 1.0f), n_dot_v = fminf(s->n_dot_v, 1.0f);
+    float n_dot_l, n_dot_v;
     sr_vec3 h;
-    if (!s->specular || !(n_dot_l > 0.0f) || !(n_dot_v > 0.0f) || !sr__lighting_half(l->L, s->V, &h)) return t;
+    if (!sr__lighting_lobe_gate(s, l, &h, &n_dot_l, &n_dot_v)) return t;
     float n_dot_h = sr__sat(sr_vec3_dot(s->N, h));
     float v_dot_h = sr__sat(sr_vec3_dot(s->V, h));
     if (!(v_dot_h > 0.0f)) return t;
@@ -120,9 +120,6 @@ const sr_lighting_model sr_lighting_cook_torrance = {
     .name = "cook-torrance",
     .description = "Cook-Torrance (1982), modern form: Beckmann D, V-groove G, Schlick or full Fresnel; Lambert diffuse",
     .needs = SR_NEEDS_VIEW | SR_NEEDS_HALF | SR_NEEDS_DIFFUSE | SR_NEEDS_SPECULAR,
-    .default_params = &cook_torrance_defaults,
-    .params_size = sizeof(sr_cook_torrance_params),
-    .params = cook_torrance_param_list,
-    .param_count = (int)(sizeof cook_torrance_param_list / sizeof cook_torrance_param_list[0]),
+    SR__LIGHTING_PARAMS(cook_torrance_defaults, cook_torrance_param_list),
     .eval = cook_torrance_eval,
 };

@@ -11,9 +11,8 @@
 
 static sr_light_terms lambert_eval(const sr_surface *s, const sr_light_sample *l)
 {
-    sr_light_terms t;
+    sr_light_terms t = sr__lighting_none();
     t.diffuse = sr__lighting_lambert(s, l);
-    t.specular = sr_v3(0.0f, 0.0f, 0.0f);
     return t;
 }
 
@@ -21,9 +20,5 @@ const sr_lighting_model sr_lighting_lambert = {
     .name = "lambert",
     .description = "Lambert diffuse: d_m d_l max(n.l, 0); no highlight",
     .needs = SR_NEEDS_DIFFUSE,
-    .default_params = NULL,
-    .params_size = 0,
-    .params = NULL,
-    .param_count = 0,
     .eval = lambert_eval,
 };

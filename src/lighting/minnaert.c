@@ -30,9 +30,7 @@ static const sr_minnaert_params minnaert_defaults = SR_MINNAERT_PARAMS_DEFAULT;
 static sr_light_terms minnaert_eval(const sr_surface *s, const sr_light_sample *l)
 {
     const sr_minnaert_params *p = sr__lighting_params(s, &minnaert_defaults);
-    sr_light_terms t;
-    t.diffuse = sr_v3(0.0f, 0.0f, 0.0f);
-    t.specular = sr_v3(0.0f, 0.0f, 0.0f);
+    sr_light_terms t = sr__lighting_none();
     float n_dot_l = sr__sat(l->n_dot_l);
     if (!(n_dot_l > 0.0f)) return t;
     float k = sr__lighting_param(p->k, 0.0f, 8.0f);
@@ -52,9 +50,6 @@ const sr_lighting_model sr_lighting_minnaert = {
     .name = "minnaert",
     .description = "Minnaert (1941) limb darkening: (k+1)/2 (n.l)^k (n.v)^(k-1); no highlight",
     .needs = SR_NEEDS_VIEW | SR_NEEDS_DIFFUSE,
-    .default_params = &minnaert_defaults,
-    .params_size = sizeof(sr_minnaert_params),
-    .params = minnaert_param_list,
-    .param_count = (int)(sizeof minnaert_param_list / sizeof minnaert_param_list[0]),
+    SR__LIGHTING_PARAMS(minnaert_defaults, minnaert_param_list),
     .eval = minnaert_eval,
 };

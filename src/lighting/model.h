@@ -49,6 +49,31 @@ static inline bool sr__lighting_half(sr_vec3 l, sr_vec3 v, sr_vec3 *h)
     return true;
 }
 
+/* The gate of the lobes that divide by n.v (Cook-Torrance, Ward;
+ * REFERENCE.md 2.0 item 2, Mitsuba/pbrt-v3): the specular term is wanted,
+ * n.l > 0, n.v > 0 (which also excludes l = -v) and the half vector exists.
+ * On true, *h is unit and the cosines are in (0, 1]. */
+static inline bool sr__lighting_lobe_gate(const sr_surface *s, const sr_light_sample *l, sr_vec3 *h,
+                                          float *n_dot_l, float *n_dot_v)
+{
+    *n_dot_l = fminf(l->n_dot_l, 1.0f);
+    *n_dot_v = fminf(s->n_dot_v, 1.0f);
+    return s->specular && *n_dot_l > 0.0f && *n_dot_v > 0.0f && sr__lighting_half(l->L, s->V, h);
+}
+
+/* No light: both terms zero. */
+static inline sr_light_terms sr__lighting_none(void)
+{
+    sr_light_terms t = {{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}};
+    return t;
+}
+
+/* The parameter fields of a model table from its defaults and descriptor
+ * array. */
+#define SR__LIGHTING_PARAMS(defaults, list)                                      \
+    .default_params = &(defaults), .params_size = sizeof(defaults), .params = (list), \
+    .param_count = (int)(sizeof(list) / sizeof((list)[0]))
+
 /* Results below this are flushed to 0: they are invisible in any output
  * and would otherwise go through subnormals (REFERENCE.md 1.8 G10). */
 #define SR__LIGHTING_FLUSH 1e-30f

@@ -51,9 +51,7 @@ static const sr_oren_nayar_params oren_nayar_defaults = SR_OREN_NAYAR_PARAMS_DEF
 static sr_light_terms oren_nayar_eval(const sr_surface *s, const sr_light_sample *l)
 {
     const sr_oren_nayar_params *p = sr__lighting_params(s, &oren_nayar_defaults);
-    sr_light_terms t;
-    t.diffuse = sr_v3(0.0f, 0.0f, 0.0f);
-    t.specular = sr_v3(0.0f, 0.0f, 0.0f);
+    sr_light_terms t = sr__lighting_none();
     float cos_i = sr__sat(l->n_dot_l);
     if (!(cos_i > 0.0f)) return t;
     float cos_r = sr__sat(s->n_dot_v);
@@ -114,9 +112,6 @@ const sr_lighting_model sr_lighting_oren_nayar = {
     .name = "oren-nayar",
     .description = "Oren-Nayar (1994) rough diffuse, qualitative A/B or full model; no highlight",
     .needs = SR_NEEDS_VIEW | SR_NEEDS_DIFFUSE,
-    .default_params = &oren_nayar_defaults,
-    .params_size = sizeof(sr_oren_nayar_params),
-    .params = oren_nayar_param_list,
-    .param_count = (int)(sizeof oren_nayar_param_list / sizeof oren_nayar_param_list[0]),
+    SR__LIGHTING_PARAMS(oren_nayar_defaults, oren_nayar_param_list),
     .eval = oren_nayar_eval,
 };

@@ -72,9 +72,6 @@ const sr_lighting_model sr_lighting_toon = {
     .name = "toon",
     .description = "toon (cel) shading: bands on max(n.l, 0) and an optional hard highlight",
     .needs = SR_NEEDS_VIEW | SR_NEEDS_HALF | SR_NEEDS_DIFFUSE | SR_NEEDS_SPECULAR,
-    .default_params = &toon_defaults,
-    .params_size = sizeof(sr_toon_params),
-    .params = toon_param_list,
-    .param_count = (int)(sizeof toon_param_list / sizeof toon_param_list[0]),
+    SR__LIGHTING_PARAMS(toon_defaults, toon_param_list),
     .eval = toon_eval,
 };

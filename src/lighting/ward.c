@@ -49,9 +49,9 @@ static sr_light_terms ward_eval(const sr_surface *s, const sr_light_sample *l)
     sr_light_terms t;
     t.diffuse = sr__lighting_lambert(s, l);
     t.specular = sr_v3(0.0f, 0.0f, 0.0f);
-    float n_dot_l = fminf(l->n_dot_l, 1.0f), n_dot_v = fminf(s->n_dot_v, 1.0f);
+    float n_dot_l, n_dot_v;
     sr_vec3 h;
-    if (!s->specular || !(n_dot_l > 0.0f) || !(n_dot_v > 0.0f) || !sr__lighting_half(l->L, s->V, &h)) return t;
+    if (!sr__lighting_lobe_gate(s, l, &h, &n_dot_l, &n_dot_v)) return t;
     float h_dot_n = sr_vec3_dot(h, s->N);
     if (!(h_dot_n >= 1e-4f)) return t;
 
@@ -84,9 +84,6 @@ const sr_lighting_model sr_lighting_ward = {
     .name = "ward",
     .description = "Ward (1992) anisotropic Gaussian highlight, alpha_x/alpha_y on the tangent frame; Lambert diffuse",
     .needs = SR_NEEDS_VIEW | SR_NEEDS_HALF | SR_NEEDS_TANGENT | SR_NEEDS_DIFFUSE | SR_NEEDS_SPECULAR,
-    .default_params = &ward_defaults,
-    .params_size = sizeof(sr_ward_params),
-    .params = ward_param_list,
-    .param_count = (int)(sizeof ward_param_list / sizeof ward_param_list[0]),
+    SR__LIGHTING_PARAMS(ward_defaults, ward_param_list),
     .eval = ward_eval,
 };
