@@ -9,7 +9,7 @@
 #   make determinism  same scene at -O0 and -O2, bytes compared
 #   make install    PREFIX=/usr/local DESTDIR= : headers, libraries, softrast.pc, softrast
 #   make clean
-# Knobs: CC, CFLAGS, SAN=1, PREFIX, DESTDIR, OPT.
+# Knobs: CC, CFLAGS, SAN=1, PREFIX, DESTDIR, OPT, V=1 (show commands).
 
 CC      ?= cc
 PREFIX  ?= /usr/local
@@ -17,6 +17,12 @@ DESTDIR ?=
 OPT     ?= -O2
 CFLAGS  ?=
 SAN     ?= 0
+V       ?= 0
+ifeq ($(V),1)
+Q :=
+else
+Q := @
+endif
 
 VERSION := 1.0.0
 SOMAJOR := 1
@@ -75,29 +81,35 @@ $(BUILD)/.deps-stb:
 
 $(BUILD)/obj/%.o: %.c $(BUILD)/.deps-stb
 	@mkdir -p $(@D)
-	$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(STATIC): $(LIB_OBJ)
 	@rm -f $@
-	ar rcs $@ $^
+	$(Q)ar rcs $@ $^
 
 $(SHARED): $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,libsoftrast.so.$(SOMAJOR) $(SANFLAGS) -o $@ $^ $(LDLIBS)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) -shared -Wl,-soname,libsoftrast.so.$(SOMAJOR) $(SANFLAGS) -o $@ $^ $(LDLIBS)
 
 $(CLI): $(CLI_SRC) $(STATIC)
-	$(CC) $(APP_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDLIBS)
+	@$(if $(Q),echo "  LINK    $@")
+	$(Q)$(CC) $(APP_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDLIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(STATIC) | deps-cmocka
 	@mkdir -p $(@D)
-	$(CC) $(APP_CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT) $(STATIC) -lcmocka $(LDLIBS)
+	@$(if $(Q),echo "  LINK    $@")
+	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) -lcmocka $(LDLIBS)
 
 $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(APP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS)
+	@$(if $(Q),echo "  LINK    $@")
+	$(Q)$(CC) $(APP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS)
 
 $(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(APP_CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT) $(STATIC) $(LDLIBS)
+	@$(if $(Q),echo "  LINK    $@")
+	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) $(LDLIBS)
 
 examples: $(EXAMPLE_BIN)
 

@@ -15,6 +15,7 @@
 #include "softrast/scene.h"
 #include "softrast/lighting.h"
 #include "softrast/render.h"
+#include "softrast/plan.h"
 #include "softrast/image.h"
 
 #endif

@@ -44,6 +44,19 @@ void sr__free(sr_context *ctx, void *ptr)
     if (ptr) ctx->alloc(ctx->alloc_user, ptr, 0);
 }
 
+void *sr__scratch(sr_context *ctx, int slot, size_t size)
+{
+    if (ctx->scratch_size[slot] >= size && ctx->scratch[slot]) return ctx->scratch[slot];
+    /* grow by half again so slowly growing draws do not reallocate each time */
+    size_t want = size + size / 2;
+    if (want < size) want = size;
+    void *p = sr__realloc(ctx, ctx->scratch[slot], want);
+    if (!p) return NULL;
+    ctx->scratch[slot] = p;
+    ctx->scratch_size[slot] = want;
+    return p;
+}
+
 sr_result sr__error(sr_context *ctx, sr_result code, const char *fmt, ...)
 {
     if (ctx) {
@@ -83,6 +96,7 @@ void sr_context_destroy(sr_context *ctx)
 {
     if (!ctx) return;
     sr__threadpool_destroy(ctx);
+    for (int i = 0; i < SR__SCRATCH_SLOTS; i++) sr__free(ctx, ctx->scratch[i]);
     ctx->alloc(ctx->alloc_user, ctx, 0);
 }
 

@@ -10,12 +10,15 @@
 #if defined(__GNUC__) || defined(__clang__)
 #define SR__PRINTF(f, a) __attribute__((format(printf, f, a)))
 #define SR__INLINE static inline __attribute__((always_inline))
+#define SR__NOINLINE __attribute__((noinline))
 #else
+#define SR__NOINLINE
 #define SR__PRINTF(f, a)
 #define SR__INLINE static inline
 #endif
 
 #define SR__ERRMSG_SIZE 512
+#define SR__SCRATCH_SLOTS 6
 
 struct sr_threadpool;
 
@@ -24,6 +27,8 @@ struct sr_context {
     void *alloc_user;
     int threads;
     struct sr_threadpool *pool;   /* created on first multi-threaded draw */
+    void *scratch[SR__SCRATCH_SLOTS]; /* per-draw working memory, reused */
+    size_t scratch_size[SR__SCRATCH_SLOTS];
     char errmsg[SR__ERRMSG_SIZE];
 };
 
@@ -34,6 +39,9 @@ void *sr__malloc(sr_context *ctx, size_t size);
 void *sr__calloc(sr_context *ctx, size_t count, size_t size);
 void *sr__realloc(sr_context *ctx, void *ptr, size_t size);
 void sr__free(sr_context *ctx, void *ptr);
+/* Working memory of at least size bytes in slot (kept between draws so a
+ * frame loop does not allocate); NULL on failure. */
+void *sr__scratch(sr_context *ctx, int slot, size_t size);
 /* a * b into *out; false on overflow. */
 static inline int sr__mul_size(size_t a, size_t b, size_t *out)
 {

@@ -121,7 +121,7 @@ sr_mat4 sr_mat4_ortho(float l, float r, float b, float t, float n, float f)
 static void mat4_cofactors(const float *m, double *inv, double *det)
 {
     double a[16];
-    for (int i = 0; i < 16; i++) a[i] = m[i];
+    for (int i = 0; i < 16; i++) a[i] = (double)m[i];
     inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15] + a[9] * a[7] * a[14] + a[13] * a[6] * a[11] - a[13] * a[7] * a[10];
     inv[4] = -a[4] * a[10] * a[15] + a[4] * a[11] * a[14] + a[8] * a[6] * a[15] - a[8] * a[7] * a[14] - a[12] * a[6] * a[11] + a[12] * a[7] * a[10];
     inv[8] = a[4] * a[9] * a[15] - a[4] * a[11] * a[13] - a[8] * a[5] * a[15] + a[8] * a[7] * a[13] + a[12] * a[5] * a[11] - a[12] * a[7] * a[9];

@@ -23,6 +23,8 @@ extern "C" {
 
 typedef struct sr_lighting_model sr_lighting_model;
 
+#define SR_MAX_LIGHTS 256 /* per scene */
+
 typedef enum sr_light_kind {
     SR_LIGHT_DIRECTIONAL = 0, /* default: parallel rays along `direction` */
     SR_LIGHT_POINT,           /* omni light at `position` */

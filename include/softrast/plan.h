@@ -1,0 +1,86 @@
+/* softrast/plan.h: the per-draw plan, "only the effects a scene calls for".
+ *
+ * Before a draw touches a vertex, softrast reads the scene and the draw
+ * state and derives a plan: which lights and terms can contribute, what the
+ * lighting model reads, which varyings the fragments need, whether
+ * perspective correction is needed, and which specialised raster variant
+ * runs. Everything the plan excludes is not computed; the counters in
+ * sr_stats show it, and forcing the general path (sr_draw_desc.force_general)
+ * gives the same bytes. docs/effects.md explains each rule.
+ */
+#ifndef SOFTRAST_PLAN_H
+#define SOFTRAST_PLAN_H
+
+#include <stddef.h>
+#include "render.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Effects that can contribute to the colour. */
+enum {
+    SR_EFFECT_EMISSION = 1u << 0,       /* material emission non-zero */
+    SR_EFFECT_GLOBAL_AMBIENT = 1u << 1, /* scene ambient x material ambient non-zero */
+    SR_EFFECT_LIGHT_AMBIENT = 1u << 2,  /* some light's ambient x material ambient non-zero */
+    SR_EFFECT_DIFFUSE = 1u << 3,        /* some light's diffuse term can be non-zero */
+    SR_EFFECT_SPECULAR = 1u << 4,       /* some light's specular term can be non-zero */
+    SR_EFFECT_ATTENUATION = 1u << 5,    /* some positional light attenuates */
+    SR_EFFECT_SPOT = 1u << 6,           /* some spot light has a cone */
+    SR_EFFECT_LIGHTING = 1u << 7,       /* the model is evaluated at all */
+    SR_EFFECT_VIEW_VECTOR = 1u << 8,    /* V varies per point (local viewer) */
+    SR_EFFECT_TANGENT = 1u << 9,        /* tangent frame needed */
+    SR_EFFECT_UV = 1u << 10,            /* texture coordinates needed */
+    SR_EFFECT_PERSPECTIVE = 1u << 11    /* varyings need perspective division */
+};
+
+/* Varyings interpolated per fragment. */
+enum {
+    SR_VARYING_COLOR = 1u << 0,    /* 3 floats */
+    SR_VARYING_NORMAL = 1u << 1,   /* 3 */
+    SR_VARYING_POSITION = 1u << 2, /* 3, eye space */
+    SR_VARYING_TANGENT = 1u << 3,  /* 4: xyz + handedness */
+    SR_VARYING_UV = 1u << 4        /* 2 */
+};
+
+/* The specialised raster loops. */
+typedef enum sr_variant {
+    SR_VARIANT_CONSTANT = 0,       /* one colour per triangle: depth only */
+    SR_VARIANT_COLOR_AFFINE,       /* interpolated colour, screen-linear */
+    SR_VARIANT_COLOR_PERSPECTIVE,  /* interpolated colour, perspective-correct */
+    SR_VARIANT_PHONG,              /* per-pixel lighting */
+    SR_VARIANT_GENERAL,            /* everything decided per pixel at run time */
+    SR_VARIANT_COUNT
+} sr_variant;
+
+typedef struct sr_plan {
+    unsigned effects;              /* SR_EFFECT_* */
+    unsigned varyings;             /* SR_VARYING_* */
+    int varying_floats;            /* floats interpolated per fragment */
+    int off_color, off_normal, off_position, off_tangent, off_uv; /* -1: absent */
+    int light_count;               /* lights that can contribute (enabled,
+                                      some non-zero term) */
+    /* enabled lights by kind: */
+    int lights_by_kind[SR_LIGHT_KIND_COUNT];
+    int lights_evaluated;          /* lights whose model terms can be non-zero */
+    unsigned model_needs;          /* the lighting model's SR_NEEDS_* */
+    const char *model_name;
+    sr_shading shading;
+    bool orthographic;             /* the projection keeps w = 1 */
+    bool vertex_lighting;          /* Gouraud lighting at the vertices */
+    bool general;                  /* the general path was forced */
+    sr_variant variant;
+} sr_plan;
+
+/* Derives the plan sr_draw would use. The same validation as sr_draw
+ * (errors: SR_ERR_NULL, SR_ERR_INVALID, SR_ERR_NONFINITE, SR_ERR_RANGE). */
+sr_result sr_plan_derive(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, sr_plan *out);
+/* Human-readable dump, snprintf semantics (returns the length it needed). */
+int sr_plan_dump(const sr_plan *plan, char *buf, size_t size);
+/* "constant", "color-affine", ...; "unknown" outside the range. */
+const char *sr_variant_name(int variant);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

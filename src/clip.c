@@ -1,0 +1,80 @@
+/* clip.c: homogeneous clipping (Sutherland & Hodgman 1974, in clip space as
+ * Blinn & Newell 1978 do it).
+ *
+ * In:  a triangle's clip-space vertices with their varyings.
+ * Out: the convex polygon inside the planes 0 <= z <= w (reversed depth),
+ *      w >= a tiny epsilon, and a guard band |x| <= gx w, |y| <= gy w that
+ *      keeps snapped coordinates inside the fixed-point range of setup.c.
+ * Varyings are clipped with the same parameter as the position, which keeps
+ * them perspective-correct. Each new vertex is computed from the INSIDE
+ * vertex towards the outside one, so two triangles sharing an edge produce
+ * bit-identical points on it (REFERENCE 3.8).
+ */
+#include "pipeline.h"
+
+/* Below this, 1/w loses all precision; every real projection has
+ * w >= near > 0 after near clipping anyway. */
+#define SR__W_EPSILON 1e-7f
+
+static float plane_distance(sr_vec4 c, int plane, float gx, float gy)
+{
+    switch (plane) {
+    case 0: return c.w - SR__W_EPSILON;  /* SR__CLIP_W */
+    case 1: return c.w - c.z;           /* near: z/w <= 1 */
+    case 2: return c.z;                 /* far: z/w >= 0 */
+    case 3: return c.x + gx * c.w;      /* left */
+    case 4: return gx * c.w - c.x;      /* right */
+    case 5: return c.y + gy * c.w;      /* bottom */
+    default: return gy * c.w - c.y;     /* top */
+    }
+}
+
+static const unsigned plane_bit[7] = {SR__CLIP_W, SR__CLIP_NEAR, SR__CLIP_FAR, SR__CLIP_LEFT,
+                                      SR__CLIP_RIGHT, SR__CLIP_BOTTOM, SR__CLIP_TOP};
+
+unsigned sr__clip_outcode(sr_vec4 c, float gx, float gy)
+{
+    unsigned code = 0;
+    for (int p = 0; p < 7; p++)
+        if (!(plane_distance(c, p, gx, gy) >= 0.0f)) code |= plane_bit[p];
+    return code;
+}
+
+static void lerp_vertex(const sr__vtx *in, const sr__vtx *out, float t, int nvar, sr__vtx *r)
+{
+    r->clip = sr_vec4_lerp(in->clip, out->clip, t);
+    for (int k = 0; k < nvar; k++) r->var[k] = in->var[k] + (out->var[k] - in->var[k]) * t;
+}
+
+int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float gx, float gy, sr__vtx *out)
+{
+    sr__vtx buf[2][SR__MAX_CLIP_VERTS];
+    const sr__vtx *src = in;
+    int count = n;
+    int which = 0;
+    for (int p = 0; p < 7; p++) {
+        if (!(planes & plane_bit[p])) continue;
+        sr__vtx *dst = buf[which];
+        int m = 0;
+        for (int i = 0; i < count; i++) {
+            const sr__vtx *a = &src[i];
+            const sr__vtx *b = &src[(i + 1) % count];
+            float da = plane_distance(a->clip, p, gx, gy);
+            float db = plane_distance(b->clip, p, gx, gy);
+            bool ain = da >= 0.0f, bin = db >= 0.0f;
+            if (ain) dst[m++] = *a;
+            if (ain != bin && m < SR__MAX_CLIP_VERTS) {
+                if (ain)
+                    lerp_vertex(a, b, da / (da - db), nvar, &dst[m++]);
+                else
+                    lerp_vertex(b, a, db / (db - da), nvar, &dst[m++]);
+            }
+        }
+        count = m;
+        src = dst;
+        which ^= 1;
+        if (count < 3) return 0;
+    }
+    for (int i = 0; i < count; i++) out[i] = src[i];
+    return count;
+}

@@ -1,0 +1,260 @@
+/* draw.c: sr_draw, the orchestration of the stages.
+ *
+ *   resolve + plan (plan.c) -> vertex stage (vertex.c) -> per triangle:
+ *   reject bad input, trivially reject or clip (clip.c), set up (setup.c),
+ *   flat colour -> coverage per tile (raster.c) -> statistics.
+ *
+ * Working memory lives in the context's scratch slots and is reused from
+ * draw to draw. With more than one thread, triangles are binned into fixed
+ * 64x64 tiles in submission order and each tile is rasterised by one
+ * worker; since every pixel's value is a pure function of the triangles
+ * covering it in order, the bytes equal the single-threaded ones.
+ */
+#include <string.h>
+#include "draw_setup.h"
+#include "threads.h"
+#include "vertex.h"
+
+enum { SLOT_SETUP, SLOT_VERTS, SLOT_TRIS, SLOT_BINS, SLOT_TILES, SLOT_COUNTS };
+
+/* Guard band: |x_ndc| <= g keeps |x_pixels| below 2^19 (setup.c ranges). */
+static float guard_band(int size) { return 2.0f * 524288.0f / (float)size - 1.0f; }
+
+static void add_counters(sr__counters *a, const sr__counters *b)
+{
+    for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) a->light_evals[k] += b->light_evals[k];
+    a->specular_evals += b->specular_evals;
+    a->attenuation_evals += b->attenuation_evals;
+    a->spot_tests += b->spot_tests;
+}
+
+static void add_raster_counts(sr__raster_counts *a, const sr__raster_counts *b)
+{
+    a->tested += b->tested;
+    a->passed += b->passed;
+    a->shaded += b->shaded;
+    a->pixels_lit += b->pixels_lit;
+    a->varyings += b->varyings;
+    add_counters(&a->shade, &b->shade);
+}
+
+typedef struct tile_job {
+    const sr__raster_state *rs;
+    const sr__tri *tris;
+    const uint32_t *bin_start;  /* tile t's triangles: bins[bin_start[t] .. bin_start[t+1]) */
+    const uint32_t *bins;
+    sr__raster_counts *counts;  /* one per tile */
+    int tiles_x;
+} tile_job;
+
+static void run_tile(void *arg, int t)
+{
+    tile_job *j = arg;
+    int tx = t % j->tiles_x, ty = t / j->tiles_x;
+    int x0 = tx * SR__TILE_SIZE, y0 = ty * SR__TILE_SIZE;
+    int x1 = x0 + SR__TILE_SIZE - 1, y1 = y0 + SR__TILE_SIZE - 1;
+    if (x1 > j->rs->fb->width - 1) x1 = j->rs->fb->width - 1;
+    if (y1 > j->rs->fb->height - 1) y1 = j->rs->fb->height - 1;
+    sr__raster_counts c;
+    memset(&c, 0, sizeof c);
+    for (uint32_t i = j->bin_start[t]; i < j->bin_start[t + 1]; i++)
+        sr__raster_triangle(j->rs, &j->tris[j->bins[i]], x0, y0, x1, y1, &c);
+    j->counts[t] = c;
+}
+
+/* Eye-space face normal of a triangle, pointing to its front side. */
+static sr_vec3 face_normal(sr_vec3 p0, sr_vec3 p1, sr_vec3 p2, bool front_cw)
+{
+    sr_vec3 n = sr_vec3_normalize(sr_vec3_cross(sr_vec3_sub(p1, p0), sr_vec3_sub(p2, p0)));
+    return front_cw ? sr_vec3_neg(n) : n;
+}
+
+sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, const sr_draw_desc *draw,
+                  sr_stats *stats)
+{
+    if (!ctx) return SR_ERR_NULL;
+    if (stats) memset(stats, 0, sizeof *stats);
+    if (!fb) return sr__error(ctx, SR_ERR_NULL, "sr_draw: framebuffer is NULL");
+    if (fb->ctx != ctx) return sr__error(ctx, SR_ERR_INVALID, "sr_draw: framebuffer belongs to another context");
+    sr__draw_setup *s = sr__scratch(ctx, SLOT_SETUP, sizeof *s);
+    if (!s) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory");
+    sr_result r = sr__draw_resolve(ctx, scene, draw, s);
+    if (r != SR_OK) return r;
+    const sr_mesh *mesh = s->mesh;
+    const sr_plan *pl = &s->plan;
+    const int nv = mesh->vertex_count, nt = mesh->triangle_count;
+    const int nvar = pl->varying_floats;
+
+    /* ---- vertex stage ---- */
+    size_t vbytes;
+    if (!sr__mul_size((size_t)nv, sizeof(sr__vtx) + sizeof(sr_vec3) + 1, &vbytes))
+        return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: vertex buffer size overflows");
+    uint8_t *vmem = sr__scratch(ctx, SLOT_VERTS, vbytes);
+    if (!vmem) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for %d vertices", nv);
+    sr__vtx *verts = (sr__vtx *)vmem;
+    sr_vec3 *eye = (sr_vec3 *)(vmem + (size_t)nv * sizeof(sr__vtx));
+    uint8_t *valid = vmem + (size_t)nv * (sizeof(sr__vtx) + sizeof(sr_vec3));
+    sr__counters vc;
+    memset(&vc, 0, sizeof vc);
+    uint64_t vertices_lit = 0;
+    sr__vertex_run(s, 0, nv, verts, eye, valid, &vc, &vertices_lit);
+
+    /* ---- per triangle: reject, clip, set up ---- */
+    sr_stats st;
+    memset(&st, 0, sizeof st);
+    st.vertices_in = (uint64_t)nv;
+    st.vertices_lit = vertices_lit;
+    st.triangles_in = (uint64_t)nt;
+    st.variant = (int)pl->variant;
+    size_t tri_cap = 0;
+    sr__tri *tris = NULL;
+    size_t ntris = 0;
+    const float gx = guard_band(fb->width), gy = guard_band(fb->height);
+    const bool constant = s->constant_color;
+    sr_vec3 draw_color = sr_v3(0, 0, 0);
+    sr__counters fc;
+    memset(&fc, 0, sizeof fc);
+    if (constant && pl->shading != SR_SHADING_FLAT) {
+        /* one colour for the whole draw: no light can vary over it */
+        draw_color = pl->shading == SR_SHADING_UNLIT
+                         ? s->material.diffuse
+                         : sr__shade(&s->shader, sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0),
+                                     sr_v2(0, 0), &fc, NULL);
+    }
+    for (int i = 0; i < nt; i++) {
+        uint32_t ia = mesh->indices[3 * i], ib = mesh->indices[3 * i + 1], ic = mesh->indices[3 * i + 2];
+        if (ia >= (uint32_t)nv || ib >= (uint32_t)nv || ic >= (uint32_t)nv || !valid[ia] || !valid[ib] ||
+            !valid[ic]) {
+            st.triangles_rejected++;
+            continue;
+        }
+        const sr__vtx *tv[3] = {&verts[ia], &verts[ib], &verts[ic]};
+        unsigned oa = sr__clip_outcode(tv[0]->clip, 1.0f, 1.0f), ob = sr__clip_outcode(tv[1]->clip, 1.0f, 1.0f),
+                 oc = sr__clip_outcode(tv[2]->clip, 1.0f, 1.0f);
+        if (oa & ob & oc) {
+            st.triangles_outside++;
+            continue;
+        }
+        unsigned ga = sr__clip_outcode(tv[0]->clip, gx, gy), gb = sr__clip_outcode(tv[1]->clip, gx, gy),
+                 gc = sr__clip_outcode(tv[2]->clip, gx, gy);
+        sr__vtx poly[SR__MAX_CLIP_VERTS];
+        const sr__vtx *pv[SR__MAX_CLIP_VERTS];
+        int np = 3;
+        if (ga | gb | gc) {
+            st.triangles_clipped++;
+            sr__vtx in[3] = {*tv[0], *tv[1], *tv[2]};
+            np = sr__clip_polygon(in, 3, nvar, ga | gb | gc, gx, gy, poly);
+            if (np < 3) {
+                st.triangles_outside++;
+                continue;
+            }
+            for (int k = 0; k < np; k++) pv[k] = &poly[k];
+        } else {
+            for (int k = 0; k < 3; k++) pv[k] = tv[k];
+        }
+        sr_vec3 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
+        bool have_color = !(constant && pl->shading == SR_SHADING_FLAT);
+        sr_vec3 tri_color = draw_color;
+        for (int k = 1; k + 1 < np; k++) {
+            if (ntris == tri_cap) {
+                size_t cap = tri_cap ? tri_cap * 2 : (size_t)nt + 16;
+                size_t bytes;
+                if (!sr__mul_size(cap, sizeof(sr__tri), &bytes) || !(tris = sr__scratch(ctx, SLOT_TRIS, bytes)))
+                    return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for triangles");
+                tri_cap = cap;
+            }
+            sr__tri *t = &tris[ntris];
+            int res = sr__setup_triangle(pv[0], pv[k], pv[k + 1], nvar, fb->width, fb->height, s->subpixel_bits,
+                                         s->draw.cull, s->front_cw, s->perspective, t);
+            if (res == SR__SETUP_CULLED) {
+                st.triangles_culled++;
+                break; /* the pieces of one triangle all face the same way */
+            }
+            if (res == SR__SETUP_DEGENERATE) {
+                if (np == 3) st.triangles_degenerate++;
+                continue;
+            }
+            if (res == SR__SETUP_EMPTY) continue;
+            if (!have_color) {
+                /* flat: light once per source triangle, at its centroid */
+                sr_vec3 cen = sr_vec3_scale(sr_vec3_add(eye[ia], sr_vec3_add(eye[ib], eye[ic])), 1.0f / 3.0f);
+                sr_vec3 T = sr__tangent_from_normal(fn);
+                tri_color = sr__shade(&s->shader, cen, fn, T, sr_vec3_cross(fn, T), sr_v2(0, 0), &fc, NULL);
+                st.faces_lit++;
+                have_color = true;
+            }
+            t->flat_color = tri_color;
+            t->face_normal = fn;
+            t->source = i;
+            ntris++;
+            st.triangles_rasterized++;
+        }
+    }
+
+    /* ---- coverage, fragments, output ---- */
+    sr__raster_state rs;
+    memset(&rs, 0, sizeof rs);
+    rs.fb = fb;
+    rs.plan = pl;
+    rs.shader = &s->shader;
+    rs.depth_func = s->draw.depth_func;
+    rs.depth_write = !s->draw.no_depth_write;
+    rs.renormalize = !s->draw.no_renormalize;
+    rs.constant = constant;
+    rs.perspective = s->perspective;
+    rs.nvar = nvar;
+    sr__raster_counts total;
+    memset(&total, 0, sizeof total);
+    int tiles_x = (fb->width + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
+    int tiles_y = (fb->height + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
+    int ntiles = tiles_x * tiles_y;
+    if (ctx->threads <= 1 || ntiles <= 1 || ntris == 0) {
+        for (size_t i = 0; i < ntris; i++)
+            sr__raster_triangle(&rs, &tris[i], 0, 0, fb->width - 1, fb->height - 1, &total);
+    } else {
+        /* bin: count per tile, prefix sums, fill in submission order */
+        size_t start_bytes = (((size_t)ntiles + 1) * sizeof(uint32_t) + 15) & ~(size_t)15;
+        uint32_t *start = sr__scratch(ctx, SLOT_TILES, start_bytes + (size_t)ntiles * sizeof(sr__raster_counts));
+        if (!start) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for tiles");
+        sr__raster_counts *tile_counts = (sr__raster_counts *)((uint8_t *)start + start_bytes);
+        memset(start, 0, start_bytes);
+        uint64_t refs = 0;
+        for (size_t i = 0; i < ntris; i++) {
+            const sr__tri *t = &tris[i];
+            for (int ty = t->y0 / SR__TILE_SIZE; ty <= t->y1 / SR__TILE_SIZE; ty++)
+                for (int tx = t->x0 / SR__TILE_SIZE; tx <= t->x1 / SR__TILE_SIZE; tx++) {
+                    start[ty * tiles_x + tx + 1]++;
+                    refs++;
+                }
+        }
+        if (refs > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many tile references");
+        for (int t = 0; t < ntiles; t++) start[t + 1] += start[t];
+        uint32_t *bins = sr__scratch(ctx, SLOT_BINS, (size_t)refs * sizeof(uint32_t) + 1);
+        if (!bins) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for tile bins");
+        uint32_t *fill = (uint32_t *)tile_counts; /* reuse as cursors before counting */
+        for (int t = 0; t < ntiles; t++) fill[t] = start[t];
+        for (size_t i = 0; i < ntris; i++) {
+            const sr__tri *t = &tris[i];
+            for (int ty = t->y0 / SR__TILE_SIZE; ty <= t->y1 / SR__TILE_SIZE; ty++)
+                for (int tx = t->x0 / SR__TILE_SIZE; tx <= t->x1 / SR__TILE_SIZE; tx++)
+                    bins[fill[ty * tiles_x + tx]++] = (uint32_t)i;
+        }
+        tile_job job = {&rs, tris, start, bins, tile_counts, tiles_x};
+        sr__parallel_for(ctx, ntiles, run_tile, &job);
+        for (int t = 0; t < ntiles; t++) add_raster_counts(&total, &tile_counts[t]);
+    }
+
+    add_counters(&total.shade, &vc);
+    add_counters(&total.shade, &fc);
+    st.fragments_tested = total.tested;
+    st.fragments_passed = total.passed;
+    st.fragments_shaded = total.shaded;
+    st.pixels_lit = total.pixels_lit;
+    st.varyings_interpolated = total.varyings;
+    for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) st.light_evals[k] = total.shade.light_evals[k];
+    st.specular_evals = total.shade.specular_evals;
+    st.attenuation_evals = total.shade.attenuation_evals;
+    st.spot_tests = total.shade.spot_tests;
+    if (stats) *stats = st;
+    return SR_OK;
+}

@@ -1,0 +1,27 @@
+/* draw_setup.h: the resolved state of one draw (plan.c fills it, the other
+ * stages read it). */
+#ifndef SOFTRAST_DRAW_SETUP_H
+#define SOFTRAST_DRAW_SETUP_H
+#include "pipeline.h"
+
+typedef struct sr__draw_setup {
+    const sr_mesh *mesh;
+    sr_draw_desc draw;          /* the caller's desc, copied */
+    sr_material material;       /* resolved (default when NULL) */
+    sr_mat4 model, view, projection, modelview;
+    sr_mat3 normal_matrix;
+    bool mirrored, front_cw, orthographic, local_viewer;
+    bool constant_color, perspective;
+    int subpixel_bits;
+    const sr_lighting_model *model_ptr;
+    const void *params;
+    sr_plan plan;
+    sr__shader shader;
+    int light_count;
+    sr__light lights[SR_MAX_LIGHTS];
+    int light_index[SR_MAX_LIGHTS];
+} sr__draw_setup;
+
+/* Validates the inputs and fills *out (see plan.c). */
+sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, sr__draw_setup *out);
+#endif

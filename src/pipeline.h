@@ -1,0 +1,150 @@
+/* pipeline.h: the data that flows between the stages of sr_draw.
+ *
+ *   plan.c      sr_plan from scene + draw: what to compute, which variant
+ *   light.c     lights -> eye space once per draw; one light at one point
+ *   shade.c     the lighting equation at one point (flat, vertex or pixel)
+ *   vertex.c    object -> eye -> clip, normals, Gouraud lighting
+ *   clip.c      Sutherland-Hodgman in clip space, varyings clipped too
+ *   setup.c     divide, viewport, snap, cull, edge functions, planes
+ *   raster.c    coverage by tiles, fragment interpolation, depth, output
+ *   draw.c      the orchestration (validation, binning, threads, stats)
+ */
+#ifndef SOFTRAST_PIPELINE_H
+#define SOFTRAST_PIPELINE_H
+
+#include "internal.h"
+#include "softrast/plan.h"
+
+/* Most floats a vertex carries between stages: colour 3, normal 3,
+ * eye position 3, tangent 4, uv 2. */
+#define SR__MAX_VARYINGS 16
+/* 3 vertices + one per clipping plane (w > 0, near, far, 4 guard-band sides). */
+#define SR__MAX_CLIP_VERTS 10
+#define SR__TILE_SIZE 64
+
+/* ---- lights, prepared per draw (light.c) ---- */
+typedef struct sr__light {
+    sr_light_kind kind;
+    sr_vec3 position;          /* eye space (point, spot) */
+    sr_vec3 to_light;          /* directional: unit direction towards the light */
+    sr_vec3 spot_dir;          /* spot: unit cone axis, eye space */
+    sr_vec3 ambient_term;      /* a_m * a_l, constant per draw */
+    sr_vec3 diffuse, specular; /* the light's colours */
+    sr_vec3 half_inf;          /* directional + infinite viewer: constant h */
+    bool attenuation;          /* false also when k0 = k1 = k2 = 0 */
+    float k0, k1, k2;
+    bool cone;                 /* spot with cutoff != 180 */
+    float cos_cutoff, cos_inner, spot_exponent;
+    bool smooth_edge;
+    bool eval;                 /* the model must be called (some diffuse or
+                                  specular can be non-zero) */
+    bool specular_on;          /* specular term can be non-zero */
+} sr__light;
+
+/* Counters the shading code increments; summed into sr_stats. */
+typedef struct sr__counters {
+    uint64_t light_evals[SR_LIGHT_KIND_COUNT];
+    uint64_t specular_evals, attenuation_evals, spot_tests;
+} sr__counters;
+
+/* What one light gave at one point (for `softrast explain`). */
+typedef struct sr__light_trace {
+    float distance, attenuation, spot, n_dot_l;
+    sr_vec3 ambient, diffuse, specular; /* already times att * spot */
+} sr__light_trace;
+
+typedef struct sr__shade_trace {
+    sr_vec3 base;              /* emission + global ambient term */
+    int light_count;
+    sr__light_trace *lights;   /* light_count entries, caller-owned */
+} sr__shade_trace;
+
+/* Everything the lighting equation needs, fixed per draw (shade.c). */
+typedef struct sr__shader {
+    const sr_material *material;
+    const sr_lighting_model *model;   /* NULL: the built-in GL terms */
+    const void *params;
+    sr_vec3 base;                     /* e_m + a_m * a_scene */
+    const sr__light *lights;          /* enabled lights only */
+    int light_count;
+    const int *light_index;           /* scene index of each (for traces) */
+    bool local_viewer;                /* V = -P/|P| (perspective only) */
+    bool need_tangent;
+    int pow_int;                      /* shininess as an integer power, or -1 */
+    float shininess;
+} sr__shader;
+
+/* ---- vertices after the vertex stage ---- */
+typedef struct sr__vtx {
+    sr_vec4 clip;
+    float var[SR__MAX_VARYINGS];
+} sr__vtx;
+
+/* ---- a triangle after setup (setup.c), ready for coverage ---- */
+typedef struct sr__tri {
+    int64_t A[3], B[3], C[3];  /* edge functions E_i(p) = A p.x + B p.y + C
+                                  in fixed point, bias folded into C */
+    int x0, y0, x1, y1;        /* inclusive pixel bounding box (clamped) */
+    float ox, oy;              /* vertex 0 in pixels (snapped) */
+    float l1x, l1y, l2x, l2y;  /* lambda1/2 = l?x * dx + l?y * dy */
+    float z0, dz1, dz2;        /* depth plane */
+    float q0, q1, q2;          /* 1/w per vertex (perspective) */
+    sr_vec3 flat_color;        /* flat / constant variants */
+    sr_vec3 face_normal;       /* eye space, for Phong fallbacks */
+    int source;                /* index of the mesh triangle */
+    float v0[SR__MAX_VARYINGS], d1[SR__MAX_VARYINGS], d2[SR__MAX_VARYINGS];
+} sr__tri;
+
+/* Fixed per draw while rasterising (read-only, shared by the tiles). */
+typedef struct sr__raster_state {
+    sr_framebuffer *fb;
+    const sr_plan *plan;
+    const sr__shader *shader;
+    sr_depth_func depth_func;
+    bool depth_write;
+    bool renormalize;           /* Phong: renormalise the interpolated normal */
+    bool constant;              /* one colour per triangle */
+    bool perspective;           /* perspective-correct varyings */
+    int nvar;
+} sr__raster_state;
+
+/* Per-tile (or per-call) accumulators. */
+typedef struct sr__raster_counts {
+    uint64_t tested, passed, shaded, pixels_lit, varyings;
+    sr__counters shade;
+} sr__raster_counts;
+
+/* light.c */
+void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_material *m,
+                       bool model_has_specular, bool model_has_diffuse, bool local_viewer, sr__light *out);
+/* Fills the sample of light l at eye point P; counts attenuation and spot
+ * work in c. Returns false when the light contributes nothing (outside the
+ * cone): sample->spot is then 0. */
+bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *sample, sr__counters *c);
+
+/* shade.c */
+sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3 B, sr_vec2 uv,
+                  sr__counters *c, sr__shade_trace *trace);
+float sr__pow_spec(float base, float exponent, int pow_int);
+
+/* clip.c: clips the polygon in[0..n) against the planes of `planes`
+ * (SR__CLIP_* bits); writes at most SR__MAX_CLIP_VERTS vertices to out and
+ * returns their count (0: nothing left). */
+enum {
+    SR__CLIP_NEAR = 1, SR__CLIP_FAR = 2, SR__CLIP_LEFT = 4, SR__CLIP_RIGHT = 8,
+    SR__CLIP_BOTTOM = 16, SR__CLIP_TOP = 32, SR__CLIP_W = 64
+};
+unsigned sr__clip_outcode(sr_vec4 c, float guard_x, float guard_y);
+int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float guard_x, float guard_y, sr__vtx *out);
+
+/* setup.c: 0 on success, else the reason the triangle produced nothing. */
+enum { SR__SETUP_OK = 0, SR__SETUP_CULLED, SR__SETUP_DEGENERATE, SR__SETUP_EMPTY };
+int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, int nvar,
+                       int width, int height, int subpixel_bits, sr_cull cull, bool front_cw,
+                       bool perspective, sr__tri *out);
+
+/* raster.c: rasterises tri over the pixel rectangle [rx0,rx1] x [ry0,ry1]. */
+void sr__raster_triangle(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
+                         sr__raster_counts *counts);
+
+#endif

@@ -1,0 +1,297 @@
+/* plan.c: validation, resolved defaults, and the per-draw plan.
+ *
+ * In:  the scene and the draw description as the caller wrote them.
+ * Out: sr__draw_setup, the resolved copy (zero fields replaced by their
+ *      documented defaults) and the sr_plan: which effects can contribute,
+ *      which varyings the fragments need, which raster variant runs.
+ * The rules are written out in docs/effects.md.
+ */
+#include <stdio.h>
+#include <string.h>
+#include "draw_setup.h"
+
+static bool finite3(sr_vec3 v) { return sr_vec3_isfinite(v); }
+static bool nonzero3(sr_vec3 v) { return v.x != 0.0f || v.y != 0.0f || v.z != 0.0f; }
+
+static sr_result check_light(sr_context *ctx, const sr_light *l, int i)
+{
+    if ((int)l->kind < 0 || l->kind >= SR_LIGHT_KIND_COUNT)
+        return sr__error(ctx, SR_ERR_INVALID, "light %d: unknown kind %d", i, (int)l->kind);
+    if ((int)l->space < 0 || l->space > SR_SPACE_EYE)
+        return sr__error(ctx, SR_ERR_INVALID, "light %d: unknown space %d", i, (int)l->space);
+    if (!finite3(l->position) || !finite3(l->direction) || !finite3(l->ambient) || !finite3(l->diffuse) ||
+        !finite3(l->specular) || !isfinite(l->k0) || !isfinite(l->k1) || !isfinite(l->k2) ||
+        !isfinite(l->spot_cutoff) || !isfinite(l->spot_exponent) || !isfinite(l->spot_inner))
+        return sr__error(ctx, SR_ERR_NONFINITE, "light %d: a parameter is NaN or infinite", i);
+    if (l->k0 < 0.0f || l->k1 < 0.0f || l->k2 < 0.0f)
+        return sr__error(ctx, SR_ERR_RANGE, "light %d: attenuation coefficients must be >= 0", i);
+    if (l->kind == SR_LIGHT_SPOT) {
+        if (!((l->spot_cutoff >= 0.0f && l->spot_cutoff <= 90.0f) || l->spot_cutoff == 180.0f))
+            return sr__error(ctx, SR_ERR_RANGE, "light %d: spot cut-off %g must be in [0, 90] or 180", i,
+                             (double)l->spot_cutoff);
+        if (l->spot_exponent < 0.0f || l->spot_inner < 0.0f)
+            return sr__error(ctx, SR_ERR_RANGE, "light %d: spot exponent and inner angle must be >= 0", i);
+    }
+    return SR_OK;
+}
+
+sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, sr__draw_setup *out)
+{
+    if (!ctx) return SR_ERR_NULL;
+    if (!scene || !draw) return sr__error(ctx, SR_ERR_NULL, "sr_draw: scene and draw must not be NULL");
+    const sr_mesh *mesh = draw->mesh;
+    if (!mesh) return sr__error(ctx, SR_ERR_NULL, "sr_draw: draw->mesh is NULL");
+    if (mesh->vertex_count < 0 || mesh->triangle_count < 0)
+        return sr__error(ctx, SR_ERR_INVALID, "sr_draw: negative vertex or triangle count");
+    if (mesh->vertex_count > 0 && !mesh->positions)
+        return sr__error(ctx, SR_ERR_INVALID, "sr_draw: mesh has vertices but no positions");
+    if (mesh->triangle_count > 0 && !mesh->indices)
+        return sr__error(ctx, SR_ERR_INVALID, "sr_draw: mesh has triangles but no indices");
+    if ((unsigned)draw->shading >= SR_SHADING_COUNT || (unsigned)draw->cull > SR_CULL_FRONT ||
+        (unsigned)draw->depth_func > SR_DEPTH_ALWAYS || (unsigned)draw->interp > SR_INTERP_AFFINE)
+        return sr__error(ctx, SR_ERR_INVALID, "sr_draw: an enum field of the draw is out of range");
+    if (draw->subpixel_bits < 0 || draw->subpixel_bits > 8)
+        return sr__error(ctx, SR_ERR_RANGE, "sr_draw: subpixel_bits %d must be 0 (default 8) or 1..8",
+                         draw->subpixel_bits);
+    if (scene->light_count < 0 || (scene->light_count > 0 && !scene->lights))
+        return sr__error(ctx, SR_ERR_INVALID, "sr_draw: light_count %d with lights = NULL", scene->light_count);
+    if (scene->light_count > SR_MAX_LIGHTS)
+        return sr__error(ctx, SR_ERR_RANGE, "sr_draw: %d lights, at most %d", scene->light_count, SR_MAX_LIGHTS);
+
+    sr__draw_setup s;
+    memset(&s, 0, sizeof s);
+    s.model = sr_mat4_is_zero(draw->model) ? sr_mat4_identity() : draw->model;
+    s.view = sr_mat4_is_zero(scene->view) ? sr_mat4_identity() : scene->view;
+    s.projection = sr_mat4_is_zero(scene->projection) ? sr_mat4_identity() : scene->projection;
+    if (!sr_mat4_isfinite(s.model) || !sr_mat4_isfinite(s.view) || !sr_mat4_isfinite(s.projection))
+        return sr__error(ctx, SR_ERR_NONFINITE, "sr_draw: the model, view or projection matrix has a NaN or Inf");
+    s.material = draw->material ? *draw->material : sr_material_default();
+    const sr_material *m = &s.material;
+    if (!finite3(m->ambient) || !finite3(m->diffuse) || !finite3(m->specular) || !finite3(m->emission) ||
+        !isfinite(m->shininess))
+        return sr__error(ctx, SR_ERR_NONFINITE, "sr_draw: a material value is NaN or infinite");
+    if (m->shininess < 0.0f) return sr__error(ctx, SR_ERR_RANGE, "sr_draw: shininess must be >= 0");
+    if (m->model && !m->model->eval)
+        return sr__error(ctx, SR_ERR_INVALID, "sr_draw: lighting model '%s' has no eval function",
+                         m->model->name ? m->model->name : "?");
+    if (!finite3(scene->global_ambient))
+        return sr__error(ctx, SR_ERR_NONFINITE, "sr_draw: global ambient is NaN or infinite");
+    for (int i = 0; i < scene->light_count; i++) {
+        sr_result r = check_light(ctx, &scene->lights[i], i);
+        if (r != SR_OK) return r;
+    }
+    bool lit_mode = draw->shading != SR_SHADING_UNLIT;
+    if (lit_mode && draw->shading != SR_SHADING_FLAT && mesh->vertex_count > 0 && !mesh->normals)
+        return sr__error(ctx, SR_ERR_INVALID,
+                         "sr_draw: Gouraud and Phong shading need vertex normals; the mesh has none "
+                         "(compute them, or use flat shading)");
+    s.mesh = mesh;
+    s.draw = *draw;
+    s.subpixel_bits = draw->subpixel_bits ? draw->subpixel_bits : 8;
+    s.modelview = sr_mat4_mul(s.view, s.model);
+    sr_mat4_normal_matrix(s.modelview, &s.normal_matrix);
+    /* A mirroring model-view flips the winding seen on screen. */
+    s.mirrored = sr_mat3_determinant(sr_mat4_upper3(s.modelview)) < 0.0f;
+    s.front_cw = draw->front_cw != s.mirrored;
+    const float *p = s.projection.m;
+    s.orthographic = p[3] == 0.0f && p[7] == 0.0f && p[11] == 0.0f && p[15] == 1.0f;
+    s.model_ptr = m->model;
+    s.params = m->model ? (m->model_params ? m->model_params : m->model->default_params) : NULL;
+
+    /* ---- the plan ---- */
+    sr_plan *pl = &s.plan;
+    memset(pl, 0, sizeof *pl);
+    pl->off_color = pl->off_normal = pl->off_position = pl->off_tangent = pl->off_uv = -1;
+    pl->shading = draw->shading;
+    pl->orthographic = s.orthographic;
+    pl->general = draw->force_general;
+    unsigned needs = m->model ? m->model->needs
+                              : (SR_NEEDS_VIEW | SR_NEEDS_HALF | SR_NEEDS_SPECULAR | SR_NEEDS_DIFFUSE);
+    pl->model_needs = needs;
+    pl->model_name = m->model ? (m->model->name ? m->model->name : "user") : "gl";
+    bool model_spec = (needs & SR_NEEDS_SPECULAR) != 0;
+    bool model_dif = (needs & SR_NEEDS_DIFFUSE) != 0;
+    bool local_viewer = scene->local_viewer && !s.orthographic;
+    s.local_viewer = local_viewer;
+    bool any_positional_eval = false;
+    if (nonzero3(m->emission)) pl->effects |= SR_EFFECT_EMISSION;
+    if (nonzero3(sr_vec3_mul(m->ambient, scene->global_ambient))) pl->effects |= SR_EFFECT_GLOBAL_AMBIENT;
+    if (lit_mode) {
+        for (int i = 0; i < scene->light_count; i++) {
+            const sr_light *l = &scene->lights[i];
+            if (l->disabled) continue;
+            int k = s.light_count++;
+            s.light_index[k] = i;
+            sr__light_prepare(l, &s.view, m, model_spec, model_dif, local_viewer, &s.lights[k]);
+            if (m->model && !(needs & (SR_NEEDS_SPECULAR | SR_NEEDS_DIFFUSE))) {
+                /* A model that does not say how it scales its terms is
+                 * evaluated whenever the light has any colour. */
+                s.lights[k].eval = nonzero3(l->diffuse) || nonzero3(l->specular);
+                s.lights[k].specular_on = nonzero3(l->specular);
+            }
+            const sr__light *pl_l = &s.lights[k];
+            pl->lights_by_kind[l->kind]++;
+            if (nonzero3(pl_l->ambient_term)) pl->effects |= SR_EFFECT_LIGHT_AMBIENT;
+            if (pl_l->eval) {
+                pl->lights_evaluated++;
+                pl->effects |= SR_EFFECT_DIFFUSE | SR_EFFECT_LIGHTING;
+                if (l->kind != SR_LIGHT_DIRECTIONAL) any_positional_eval = true;
+            }
+            if (pl_l->specular_on) pl->effects |= SR_EFFECT_SPECULAR;
+            /* attenuation and the cone scale the ambient term too, so they
+             * matter whenever the light contributes anything */
+            bool contributes = pl_l->eval || nonzero3(pl_l->ambient_term);
+            if (pl_l->attenuation && contributes) pl->effects |= SR_EFFECT_ATTENUATION;
+            if (pl_l->cone && contributes) pl->effects |= SR_EFFECT_SPOT;
+            if (!contributes) s.light_count--; /* nothing to add: drop it */
+        }
+        pl->light_count = s.light_count;
+    }
+    bool lighting = (pl->effects & SR_EFFECT_LIGHTING) != 0;
+    /* Lights without model terms still add att*spot*ambient, which varies
+     * over the surface when attenuation or a cone is on. */
+    bool varying_ambient = (pl->effects & (SR_EFFECT_ATTENUATION | SR_EFFECT_SPOT)) != 0;
+    bool needs_view = lighting && (needs & (SR_NEEDS_VIEW | SR_NEEDS_HALF)) &&
+                      (m->model || (pl->effects & SR_EFFECT_SPECULAR));
+    if (needs_view && local_viewer) pl->effects |= SR_EFFECT_VIEW_VECTOR;
+    if (lighting && (needs & SR_NEEDS_TANGENT)) pl->effects |= SR_EFFECT_TANGENT;
+    if (lighting && (needs & SR_NEEDS_UV)) pl->effects |= SR_EFFECT_UV;
+    s.shader.need_tangent = (pl->effects & SR_EFFECT_TANGENT) != 0;
+
+    /* which floats the fragments interpolate */
+    int n = 0;
+    bool constant = false;
+    switch (draw->shading) {
+    case SR_SHADING_UNLIT:
+        if (mesh->colors) {
+            pl->off_color = n;
+            n += 3;
+        } else {
+            constant = true;
+        }
+        break;
+    case SR_SHADING_FLAT:
+        constant = true;
+        break;
+    case SR_SHADING_GOURAUD:
+        if (lighting || varying_ambient) {
+            pl->off_color = n;
+            n += 3;
+            pl->vertex_lighting = true;
+        } else {
+            constant = true;
+        }
+        break;
+    case SR_SHADING_PHONG:
+        if (lighting || varying_ambient) {
+            pl->off_normal = n;
+            n += 3;
+            if (any_positional_eval || varying_ambient || (pl->effects & SR_EFFECT_VIEW_VECTOR)) {
+                pl->off_position = n;
+                n += 3;
+            }
+            if (pl->effects & SR_EFFECT_TANGENT) {
+                pl->off_tangent = n;
+                n += 4;
+            }
+            if ((pl->effects & SR_EFFECT_UV) && mesh->uvs) {
+                pl->off_uv = n;
+                n += 2;
+            }
+        } else {
+            constant = true;
+        }
+        break;
+    default:
+        break;
+    }
+    if (pl->off_color >= 0) pl->varyings |= SR_VARYING_COLOR;
+    if (pl->off_normal >= 0) pl->varyings |= SR_VARYING_NORMAL;
+    if (pl->off_position >= 0) pl->varyings |= SR_VARYING_POSITION;
+    if (pl->off_tangent >= 0) pl->varyings |= SR_VARYING_TANGENT;
+    if (pl->off_uv >= 0) pl->varyings |= SR_VARYING_UV;
+    pl->varying_floats = n;
+    bool perspective = !s.orthographic && draw->interp == SR_INTERP_PERSPECTIVE && n > 0;
+    if (perspective) pl->effects |= SR_EFFECT_PERSPECTIVE;
+    if (draw->force_general)
+        pl->variant = SR_VARIANT_GENERAL;
+    else if (constant)
+        pl->variant = SR_VARIANT_CONSTANT;
+    else if (draw->shading == SR_SHADING_PHONG)
+        pl->variant = SR_VARIANT_PHONG;
+    else
+        pl->variant = perspective ? SR_VARIANT_COLOR_PERSPECTIVE : SR_VARIANT_COLOR_AFFINE;
+    s.constant_color = constant;
+    s.perspective = perspective;
+
+    /* the shader */
+    sr__shader *sh = &s.shader;
+    sh->model = m->model;
+    sh->params = s.params;
+    sh->base = sr_vec3_add(m->emission, sr_vec3_mul(m->ambient, scene->global_ambient));
+    sh->lights = s.lights;
+    sh->light_count = s.light_count;
+    sh->light_index = s.light_index;
+    sh->local_viewer = local_viewer;
+    sh->shininess = m->shininess;
+    sh->pow_int = (m->shininess == floorf(m->shininess) && m->shininess <= 65536.0f) ? (int)m->shininess : -1;
+    *out = s;
+    /* the shader points into the setup itself */
+    out->shader.material = &out->material;
+    out->shader.lights = out->lights;
+    out->shader.light_index = out->light_index;
+    return SR_OK;
+}
+
+sr_result sr_plan_derive(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, sr_plan *out)
+{
+    if (!ctx) return SR_ERR_NULL;
+    if (!out) return sr__error(ctx, SR_ERR_NULL, "sr_plan_derive: out is NULL");
+    sr__draw_setup *s = sr__malloc(ctx, sizeof *s);
+    if (!s) return sr__error(ctx, SR_ERR_NOMEM, "sr_plan_derive: out of memory");
+    sr_result r = sr__draw_resolve(ctx, scene, draw, s);
+    if (r == SR_OK) *out = s->plan;
+    sr__free(ctx, s);
+    return r;
+}
+
+const char *sr_variant_name(int v)
+{
+    static const char *const names[SR_VARIANT_COUNT] = {"constant", "color-affine", "color-perspective", "phong",
+                                                        "general"};
+    return v >= 0 && v < SR_VARIANT_COUNT ? names[v] : "unknown";
+}
+
+int sr_plan_dump(const sr_plan *p, char *buf, size_t size)
+{
+    static const char *const effect_names[] = {"emission", "global-ambient", "light-ambient", "diffuse",
+                                               "specular", "attenuation", "spot", "lighting",
+                                               "view-vector", "tangent", "uv", "perspective"};
+    static const char *const varying_names[] = {"color", "normal", "position", "tangent", "uv"};
+    static const char *const shading_names[] = {"gouraud", "flat", "phong", "unlit"};
+    char eff[256] = "", var[128] = "";
+    for (unsigned i = 0; i < sizeof effect_names / sizeof *effect_names; i++)
+        if (p->effects & (1u << i)) {
+            strcat(eff, " ");
+            strcat(eff, effect_names[i]);
+        }
+    for (unsigned i = 0; i < sizeof varying_names / sizeof *varying_names; i++)
+        if (p->varyings & (1u << i)) {
+            strcat(var, " ");
+            strcat(var, varying_names[i]);
+        }
+    return snprintf(buf, size,
+                    "plan:\n"
+                    "  shading      %s (%s projection)\n"
+                    "  model        %s\n"
+                    "  lights       %d contributing of %d directional, %d point, %d spot; %d evaluated\n"
+                    "  effects     %s\n"
+                    "  varyings    %s (%d floats per fragment)\n"
+                    "  variant      %s%s\n",
+                    (unsigned)p->shading < 4 ? shading_names[p->shading] : "?",
+                    p->orthographic ? "orthographic" : "perspective", p->model_name ? p->model_name : "?",
+                    p->light_count, p->lights_by_kind[SR_LIGHT_DIRECTIONAL], p->lights_by_kind[SR_LIGHT_POINT],
+                    p->lights_by_kind[SR_LIGHT_SPOT], p->lights_evaluated, eff[0] ? eff : " none",
+                    var[0] ? var : " none", p->varying_floats, sr_variant_name(p->variant),
+                    p->general ? " (forced)" : "");
+}

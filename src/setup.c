@@ -1,0 +1,127 @@
+/* setup.c: triangle setup.
+ *
+ * In:  three clip-space vertices (inside the clip volume and guard band).
+ * Out: an sr__tri: integer edge functions with the top-left fill rule folded
+ *      into their constants, the clamped pixel bounding box, and the float
+ *      planes that interpolation evaluates per pixel (barycentrics, depth,
+ *      1/w, varyings).
+ * Positions are snapped to fixed point with `subpixel_bits` fractional bits
+ * (8 by default, as D3D11 and Vulkan's 2026 roadmap). Culling and the
+ * degenerate test use the sign of the area computed from the SNAPPED integer
+ * coordinates, so they agree exactly with coverage (REFERENCE 3.9).
+ * Ranges: the guard band keeps |coordinate| < 2^19 px, so snapped values are
+ * below 2^27 and every edge product below 2^57: int64 never overflows.
+ */
+#include "pipeline.h"
+
+#define SR__SNAP_LIMIT 134217727.0f /* 2^27 - 1 */
+
+static int64_t snap(float v, int bits)
+{
+    float s = v * (float)(1 << bits);
+    s = roundf(s);
+    /* NaN-safe clamp before the conversion (out of range is UB) */
+    if (!(s > -SR__SNAP_LIMIT)) s = -SR__SNAP_LIMIT;
+    if (!(s < SR__SNAP_LIMIT)) s = SR__SNAP_LIMIT;
+    return (int64_t)s;
+}
+
+static int64_t floor_div(int64_t a, int64_t b) /* b > 0 */
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && (a < 0)) q--;
+    return q;
+}
+
+int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, int nvar, int width, int height,
+                       int bits, sr_cull cull, bool front_cw, bool perspective, sr__tri *t)
+{
+    const sr__vtx *v[3] = {v0, v1, v2};
+    float fx[3], fy[3], z[3], q[3];
+    int64_t X[3], Y[3];
+    for (int i = 0; i < 3; i++) {
+        float iw = 1.0f / v[i]->clip.w;
+        float xn = v[i]->clip.x * iw, yn = v[i]->clip.y * iw;
+        fx[i] = (xn * 0.5f + 0.5f) * (float)width;
+        fy[i] = (0.5f - yn * 0.5f) * (float)height;
+        z[i] = v[i]->clip.z * iw;
+        q[i] = iw;
+        X[i] = snap(fx[i], bits);
+        Y[i] = snap(fy[i], bits);
+    }
+    int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+    if (area2 == 0) return SR__SETUP_DEGENERATE;
+    /* y points down, so a positive area is clockwise as the viewer sees
+     * it; the default front face is counter-clockwise: negative area */
+    bool front = (area2 < 0) != front_cw;
+    if ((cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front)) return SR__SETUP_CULLED;
+    int i1 = 1, i2 = 2;
+    if (area2 < 0) { /* make the orientation positive; keep vertex 0 first */
+        i1 = 2;
+        i2 = 1;
+        area2 = -area2;
+    }
+    int order[3] = {0, i1, i2};
+    int64_t sx[3], sy[3];
+    for (int i = 0; i < 3; i++) {
+        sx[i] = X[order[i]];
+        sy[i] = Y[order[i]];
+    }
+    /* bounding box in pixels whose centres x + 1/2 may be covered */
+    int64_t one = (int64_t)1 << bits, half = one >> 1;
+    if (bits == 0) half = 0;
+    int64_t minx = sx[0], maxx = sx[0], miny = sy[0], maxy = sy[0];
+    for (int i = 1; i < 3; i++) {
+        if (sx[i] < minx) minx = sx[i];
+        if (sx[i] > maxx) maxx = sx[i];
+        if (sy[i] < miny) miny = sy[i];
+        if (sy[i] > maxy) maxy = sy[i];
+    }
+    int64_t bx0 = floor_div(minx - half + one - 1, one), bx1 = floor_div(maxx - half, one);
+    int64_t by0 = floor_div(miny - half + one - 1, one), by1 = floor_div(maxy - half, one);
+    if (bx0 < 0) bx0 = 0;
+    if (by0 < 0) by0 = 0;
+    if (bx1 > width - 1) bx1 = width - 1;
+    if (by1 > height - 1) by1 = height - 1;
+    if (bx0 > bx1 || by0 > by1) return SR__SETUP_EMPTY;
+    t->x0 = (int)bx0;
+    t->y0 = (int)by0;
+    t->x1 = (int)bx1;
+    t->y1 = (int)by1;
+    /* edge i is opposite vertex i: 1->2, 2->0, 0->1 */
+    for (int e = 0; e < 3; e++) {
+        int a = (e + 1) % 3, b = (e + 2) % 3;
+        int64_t A = sy[a] - sy[b], B = sx[b] - sx[a];
+        int64_t C = -(A * sx[a] + B * sy[a]);
+        int64_t dx = sx[b] - sx[a], dy = sy[b] - sy[a];
+        bool top_left = dy < 0 || (dy == 0 && dx > 0);
+        if (!top_left) C -= 1; /* E > 0 is E >= 1 in integers */
+        /* evaluate at pixel centres: p = x * one + half */
+        t->A[e] = A * one;
+        t->B[e] = B * one;
+        t->C[e] = C + (A + B) * half;
+    }
+    /* barycentric planes relative to vertex 0, in pixels */
+    double inv = 1.0 / (double)area2;
+    t->ox = (float)((double)sx[0] / (double)one);
+    t->oy = (float)((double)sy[0] / (double)one);
+    /* lambda1 is edge 1 (2->0), lambda2 edge 2 (0->1); both vanish at v0 */
+    t->l1x = (float)((double)(sy[2] - sy[0]) * (double)one * inv);
+    t->l1y = (float)((double)(sx[0] - sx[2]) * (double)one * inv);
+    t->l2x = (float)((double)(sy[0] - sy[1]) * (double)one * inv);
+    t->l2y = (float)((double)(sx[1] - sx[0]) * (double)one * inv);
+    const sr__vtx *w0 = v[order[0]], *w1 = v[order[1]], *w2 = v[order[2]];
+    float za = z[order[0]], zb = z[order[1]], zc = z[order[2]];
+    t->z0 = za;
+    t->dz1 = zb - za;
+    t->dz2 = zc - za;
+    t->q0 = perspective ? q[order[0]] : 1.0f;
+    t->q1 = perspective ? q[order[1]] : 1.0f;
+    t->q2 = perspective ? q[order[2]] : 1.0f;
+    for (int k = 0; k < nvar; k++) {
+        t->v0[k] = w0->var[k];
+        t->d1[k] = w1->var[k] - w0->var[k];
+        t->d2[k] = w2->var[k] - w0->var[k];
+    }
+    return SR__SETUP_OK;
+}

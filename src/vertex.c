@@ -1,0 +1,103 @@
+/* vertex.c: the vertex stage.
+ *
+ * In:  the mesh's object-space positions, normals, colours, uvs, tangents.
+ * Out: per vertex, the clip-space position, the eye-space position, and the
+ *      varyings the plan asks for (the Gouraud colour lit here, or the
+ *      normal/position/tangent/uv for Phong). Every vertex is transformed
+ *      exactly once per draw, whatever the number of triangles sharing it,
+ *      so shared vertices are bit-identical (watertight edges).
+ * Normals go through the normal matrix (inverse transpose of the model-view
+ * 3x3) and are renormalised; a zero normal stays zero (lit by ambient only).
+ */
+#include "vertex.h"
+
+/* Orthonormal tangent for a unit normal (Duff et al. 2017, pbrt-v4
+ * CoordinateSystem): defined for every n, no branch on a threshold. */
+sr_vec3 sr__tangent_from_normal(sr_vec3 n)
+{
+    float s = copysignf(1.0f, n.z);
+    float a = -1.0f / (s + n.z);
+    float b = n.x * n.y * a;
+    return sr_v3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
+}
+
+/* Gram-Schmidt t against n; the ONB fallback when t is (nearly) parallel. */
+sr_vec3 sr__orthonormal_tangent(sr_vec3 n, sr_vec3 t)
+{
+    sr_vec3 o = sr_vec3_sub(t, sr_vec3_scale(n, sr_vec3_dot(n, t)));
+    if (!sr_vec3_try_normalize(&o)) o = sr__tangent_from_normal(n);
+    return o;
+}
+
+void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out, uint8_t *valid,
+                    sr__counters *c, uint64_t *lit)
+{
+    const sr_mesh *m = s->mesh;
+    const sr_plan *pl = &s->plan;
+    bool want_tangent = s->shader.need_tangent;
+    for (int i = begin; i < end; i++) {
+        sr_vec4 e4 = sr_mat4_mul_vec4(s->modelview, sr_v4_from3(m->positions[i], 1.0f));
+        sr_vec3 eye = sr_v3(e4.x, e4.y, e4.z);
+        if (e4.w != 1.0f && e4.w != 0.0f) eye = sr_vec3_scale(eye, 1.0f / e4.w);
+        sr_vec4 clip = sr_mat4_mul_vec4(s->projection, sr_v4_from3(eye, 1.0f));
+        sr__vtx *v = &out[i];
+        v->clip = clip;
+        eye_out[i] = eye;
+        valid[i] = sr_vec3_isfinite(eye) && isfinite(clip.x) && isfinite(clip.y) && isfinite(clip.z) &&
+                   isfinite(clip.w);
+        if (!valid[i]) continue;
+        sr_vec3 n = sr_v3(0, 0, 0), t = sr_v3(0, 0, 0), b = sr_v3(0, 0, 0);
+        float handed = 1.0f;
+        if (m->normals && (pl->vertex_lighting || pl->off_normal >= 0)) {
+            n = sr_vec3_normalize(sr_mat3_mul_vec3(s->normal_matrix, m->normals[i]));
+            /* sr_vec3_normalize maps NaN/zero to zero: defined, never NaN */
+        }
+        if (want_tangent) {
+            if (m->tangents) {
+                sr_vec4 t4 = m->tangents[i];
+                t = sr_mat4_mul_dir(s->modelview, sr_v3(t4.x, t4.y, t4.z));
+                handed = t4.w < 0.0f ? -1.0f : 1.0f;
+            } else {
+                t = sr_v3(0, 0, 0);
+            }
+            t = sr__orthonormal_tangent(n, t);
+            b = sr_vec3_scale(sr_vec3_cross(n, t), handed);
+        }
+        sr_vec2 uv = m->uvs ? m->uvs[i] : sr_v2(0, 0);
+        if (pl->off_color >= 0) {
+            sr_vec3 col;
+            if (pl->vertex_lighting) {
+                col = sr__shade(&s->shader, eye, n, t, b, uv, c, NULL);
+                (*lit)++;
+                if (s->draw.clamp_vertex_colors)
+                    col = sr_v3(sr__sat(col.x), sr__sat(col.y), sr__sat(col.z));
+            } else {
+                sr_vec4 c4 = m->colors[i];
+                col = sr_v3(c4.x, c4.y, c4.z);
+            }
+            v->var[pl->off_color + 0] = col.x;
+            v->var[pl->off_color + 1] = col.y;
+            v->var[pl->off_color + 2] = col.z;
+        }
+        if (pl->off_normal >= 0) {
+            v->var[pl->off_normal + 0] = n.x;
+            v->var[pl->off_normal + 1] = n.y;
+            v->var[pl->off_normal + 2] = n.z;
+        }
+        if (pl->off_position >= 0) {
+            v->var[pl->off_position + 0] = eye.x;
+            v->var[pl->off_position + 1] = eye.y;
+            v->var[pl->off_position + 2] = eye.z;
+        }
+        if (pl->off_tangent >= 0) {
+            v->var[pl->off_tangent + 0] = t.x;
+            v->var[pl->off_tangent + 1] = t.y;
+            v->var[pl->off_tangent + 2] = t.z;
+            v->var[pl->off_tangent + 3] = handed;
+        }
+        if (pl->off_uv >= 0) {
+            v->var[pl->off_uv + 0] = uv.x;
+            v->var[pl->off_uv + 1] = uv.y;
+        }
+    }
+}

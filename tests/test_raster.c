@@ -1,0 +1,425 @@
+/* test_raster.c: coverage under the top-left rule, shared edges, culling,
+ * depth order, clipping at the near plane and behind the eye, and
+ * perspective-correct interpolation, each against an independent
+ * computation in the test. */
+#include <stdlib.h>
+#include <string.h>
+#include "support.h"
+#include "scenes.h"
+
+/* Draws one unlit triangle given in pixel coordinates (orthographic
+ * identity projection) with colour white into a cleared fb. */
+static sr_stats draw_pixel_tri(sr_context *ctx, sr_framebuffer *fb, const float p[6], sr_cull cull)
+{
+    sr_vec3 pos[3];
+    sr_vec4 col[3];
+    for (int i = 0; i < 3; i++) {
+        pos[i] = ts_ndc(p[2 * i], p[2 * i + 1], 0.5f, fb->width, fb->height);
+        col[i] = sr_v4(1, 1, 1, 1);
+    }
+    uint32_t idx[3] = {0, 1, 2};
+    sr_mesh m = ts_mesh(3, pos, NULL, col, 1, idx);
+    sr_scene scene = {0};
+    sr_stats st;
+    assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = cull}, &st),
+                     SR_OK);
+    return st;
+}
+
+static int covered(const sr_framebuffer *fb, int x, int y) { return ts_px(fb, x, y)[0] == 255; }
+
+/* The D3D9 worked example (Microsoft Learn, "Rasterization Rules"), shifted
+ * by half a pixel because our sample points are pixel centres: 15 and 10
+ * pixels, none shared. */
+static void test_top_left_d3d_example(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *a = ts_fb(ctx, 8, 8), *b = ts_fb(ctx, 8, 8);
+    const float t1[6] = {0.5f, 0.5f, 5.5f, 0.5f, 5.5f, 5.5f};
+    const float t2[6] = {0.5f, 5.5f, 0.5f, 0.5f, 5.5f, 5.5f};
+    draw_pixel_tri(ctx, a, t1, SR_CULL_NONE);
+    draw_pixel_tri(ctx, b, t2, SR_CULL_NONE);
+    int na = 0, nb = 0, both = 0;
+    for (int y = 0; y < 8; y++)
+        for (int x = 0; x < 8; x++) {
+            int ca = covered(a, x, y), cb = covered(b, x, y);
+            na += ca;
+            nb += cb;
+            both += ca && cb;
+            /* independent rule: triangle 1 holds centres with x >= y, x < 5;
+             * triangle 2 those with x < y, y < 5 (pixel indices = centre - 1/2) */
+            assert_int_equal(ca, x >= y && x < 5 && y < 5);
+            assert_int_equal(cb, x < y && y < 5);
+        }
+    assert_int_equal(na, 15);
+    assert_int_equal(nb, 10);
+    assert_int_equal(both, 0);
+    sr_framebuffer_destroy(a);
+    sr_framebuffer_destroy(b);
+    sr_context_destroy(ctx);
+}
+
+/* Exact covered set of an arbitrary triangle: a pixel centre strictly
+ * inside is covered, strictly outside is not (checked in double with the
+ * same snapped vertices: all coordinates are multiples of 1/256). */
+static void test_coverage_matches_inside_test(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = ts_fb(ctx, 32, 32);
+    const float t[6] = {3.25f, 2.75f, 29.5f, 9.125f, 11.0f, 30.0625f};
+    sr_stats st = draw_pixel_tri(ctx, fb, t, SR_CULL_NONE);
+    int inside = 0;
+    for (int y = 0; y < 32; y++)
+        for (int x = 0; x < 32; x++) {
+            double px = x + 0.5, py = y + 0.5;
+            double e[3];
+            for (int i = 0; i < 3; i++) {
+                int a = (i + 1) % 3, b = (i + 2) % 3;
+                e[i] = (t[2 * b] - t[2 * a]) * (py - t[2 * a + 1]) - (t[2 * b + 1] - t[2 * a + 1]) * (px - t[2 * a]);
+            }
+            int in = (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
+            int on = e[0] == 0 || e[1] == 0 || e[2] == 0;
+            if (!on) assert_int_equal(covered(fb, x, y), in);
+            inside += covered(fb, x, y);
+        }
+    assert_true(inside > 250);
+    assert_int_equal(st.fragments_tested, (uint64_t)inside);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* A quad split along each diagonal, at sub-pixel offsets: every pixel of
+ * the quad is covered by exactly one of its two triangles. */
+static void test_shared_edge_exactly_once(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *a = ts_fb(ctx, 24, 24), *b = ts_fb(ctx, 24, 24);
+    for (int k = 0; k < 16; k++) {
+        float o = (float)k / 16.0f;
+        float q[8] = {2.0f + o, 3.0f, 20.5f, 2.0f + o, 21.0f - o, 19.5f, 1.5f, 21.0f};
+        for (int diag = 0; diag < 2; diag++) {
+            int i0 = diag, i1 = diag + 1, i2 = (diag + 2) % 4, i3 = (diag + 3) % 4;
+            float ta[6] = {q[2 * i0], q[2 * i0 + 1], q[2 * i1], q[2 * i1 + 1], q[2 * i2], q[2 * i2 + 1]};
+            float tb[6] = {q[2 * i0], q[2 * i0 + 1], q[2 * i2], q[2 * i2 + 1], q[2 * i3], q[2 * i3 + 1]};
+            sr_framebuffer_clear(a, sr_v3(0, 0, 0));
+            sr_framebuffer_clear(b, sr_v3(0, 0, 0));
+            draw_pixel_tri(ctx, a, ta, SR_CULL_NONE);
+            draw_pixel_tri(ctx, b, tb, SR_CULL_NONE);
+            int both = 0, any = 0;
+            for (int y = 0; y < 24; y++)
+                for (int x = 0; x < 24; x++) {
+                    both += covered(a, x, y) && covered(b, x, y);
+                    any += covered(a, x, y) || covered(b, x, y);
+                }
+            assert_int_equal(both, 0);
+            /* the quad's interior pixel (10,10) is covered by one of them */
+            assert_true(covered(a, 10, 10) != covered(b, 10, 10));
+            assert_true(any > 300);
+        }
+    }
+    sr_framebuffer_destroy(a);
+    sr_framebuffer_destroy(b);
+    sr_context_destroy(ctx);
+}
+
+static void test_culling(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = ts_fb(ctx, 16, 16);
+    /* counter-clockwise as seen (y up): (2,14) -> (14,14) -> (8,2) in pixels */
+    const float ccw[6] = {2, 14, 14, 14, 8, 2};
+    const float cw[6] = {2, 14, 8, 2, 14, 14};
+    sr_stats st = draw_pixel_tri(ctx, fb, ccw, SR_CULL_BACK);
+    assert_int_equal(st.triangles_culled, 0);
+    assert_true(covered(fb, 8, 10));
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    st = draw_pixel_tri(ctx, fb, cw, SR_CULL_BACK);
+    assert_int_equal(st.triangles_culled, 1);
+    assert_int_equal(ts_count_not(fb, 0, 0, 0), 0);
+    st = draw_pixel_tri(ctx, fb, ccw, SR_CULL_FRONT);
+    assert_int_equal(st.triangles_culled, 1);
+    st = draw_pixel_tri(ctx, fb, cw, SR_CULL_FRONT);
+    assert_int_equal(st.triangles_culled, 0);
+    assert_true(covered(fb, 8, 10));
+    /* zero area: counted as degenerate, draws nothing */
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    const float line[6] = {1, 1, 8, 8, 15, 15};
+    st = draw_pixel_tri(ctx, fb, line, SR_CULL_NONE);
+    assert_int_equal(st.triangles_degenerate, 1);
+    assert_int_equal(ts_count_not(fb, 0, 0, 0), 0);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* Two overlapping unlit triangles at different depths, in both orders: the
+ * nearer colour wins where they overlap; LEQUAL lets an equal depth redraw,
+ * LESS does not; no_depth_write leaves depth untouched. */
+static void test_depth_order(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = ts_fb(ctx, 16, 16);
+    sr_vec3 pos[6];
+    sr_vec4 col[6];
+    float near_z = 0.75f, far_z = 0.25f; /* reversed depth: larger is nearer */
+    const float tri[6] = {1, 15, 15, 15, 8, 1};
+    for (int i = 0; i < 3; i++) {
+        pos[i] = ts_ndc(tri[2 * i], tri[2 * i + 1], far_z, 16, 16);
+        pos[i + 3] = ts_ndc(tri[2 * i], tri[2 * i + 1], near_z, 16, 16);
+        col[i] = sr_v4(1, 0, 0, 1);
+        col[i + 3] = sr_v4(0, 0, 1, 1);
+    }
+    uint32_t far_first[6] = {0, 1, 2, 3, 4, 5}, near_first[6] = {3, 4, 5, 0, 1, 2};
+    sr_scene scene = {0};
+    for (int order = 0; order < 2; order++) {
+        sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+        sr_mesh m = ts_mesh(6, pos, NULL, col, 2, order ? near_first : far_first);
+        sr_stats st;
+        assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT}, &st), SR_OK);
+        const uint8_t *p = ts_px(fb, 8, 10);
+        assert_int_equal(p[0], 0);
+        assert_int_equal(p[2], 255);
+        ts_assert_near(fb->depth[10 * 16 + 8], near_z, 1e-6);
+        /* far first: both pass; near first: the far one fails everywhere */
+        assert_int_equal(st.fragments_passed, order ? st.fragments_tested / 2 : st.fragments_tested);
+    }
+    /* equal depth: LESS rejects, LEQUAL accepts */
+    sr_mesh m = ts_mesh(6, pos, NULL, col, 1, far_first);
+    sr_stats st;
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT}, &st);
+    sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .depth_func = SR_DEPTH_LESS}, &st);
+    assert_int_equal(st.fragments_passed, 0);
+    sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .depth_func = SR_DEPTH_LEQUAL}, &st);
+    assert_int_equal(st.fragments_passed, st.fragments_tested);
+    assert_true(st.fragments_tested > 50);
+    /* no depth write */
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .no_depth_write = true}, &st);
+    assert_int_equal(ts_px(fb, 8, 10)[0], 255);
+    assert_true(fb->depth[10 * 16 + 8] == 0.0f);
+    /* ALWAYS ignores depth */
+    sr_mesh m2 = ts_mesh(6, pos, NULL, col, 2, near_first);
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m2, .shading = SR_SHADING_UNLIT, .depth_func = SR_DEPTH_ALWAYS}, &st);
+    assert_int_equal(ts_px(fb, 8, 10)[0], 255); /* the far red one, drawn last */
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* ---- perspective scenes: an independent ray caster in double ---- */
+
+typedef struct {
+    double fovy, aspect, n, f;
+    int w, h;
+} cam;
+
+/* Eye-space direction through the centre of pixel (x, y). */
+static void pixel_ray(const cam *c, int x, int y, double d[3])
+{
+    double t = tan(c->fovy / 2);
+    d[0] = ((x + 0.5) / c->w * 2 - 1) * t * c->aspect;
+    d[1] = (1 - (y + 0.5) / c->h * 2) * t;
+    d[2] = -1;
+}
+
+/* Möller-Trumbore in double: returns the ray parameter (> 0 on hit) and
+ * the barycentrics (u, v) of vertices 1 and 2. */
+static int ray_tri(const double d[3], const double p0[3], const double p1[3], const double p2[3], double *tt,
+                   double *u, double *v)
+{
+    double e1[3], e2[3], pv[3], qv[3], tv[3];
+    for (int i = 0; i < 3; i++) {
+        e1[i] = p1[i] - p0[i];
+        e2[i] = p2[i] - p0[i];
+    }
+    pv[0] = d[1] * e2[2] - d[2] * e2[1];
+    pv[1] = d[2] * e2[0] - d[0] * e2[2];
+    pv[2] = d[0] * e2[1] - d[1] * e2[0];
+    double det = e1[0] * pv[0] + e1[1] * pv[1] + e1[2] * pv[2];
+    if (fabs(det) < 1e-12) return 0;
+    for (int i = 0; i < 3; i++) tv[i] = -p0[i];
+    *u = (tv[0] * pv[0] + tv[1] * pv[1] + tv[2] * pv[2]) / det;
+    qv[0] = tv[1] * e1[2] - tv[2] * e1[1];
+    qv[1] = tv[2] * e1[0] - tv[0] * e1[2];
+    qv[2] = tv[0] * e1[1] - tv[1] * e1[0];
+    *v = (d[0] * qv[0] + d[1] * qv[1] + d[2] * qv[2]) / det;
+    *tt = (e2[0] * qv[0] + e2[1] * qv[1] + e2[2] * qv[2]) / det;
+    return *u >= 0 && *v >= 0 && *u + *v <= 1 && *tt > 0;
+}
+
+/* A triangle crossing the near plane (one vertex behind the eye) and one
+ * entirely behind the eye. Expected coverage: pixels whose ray meets the
+ * triangle at eye distance >= near (ray caster above); pixels within
+ * 0.01 (in barycentric units) of an edge or the near plane are not judged. */
+static void test_near_plane_clipping(void **state)
+{
+    (void)state;
+    cam c = {1.0, 1.0, 0.5, 10.0, 48, 48};
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = ts_fb(ctx, c.w, c.h);
+    double P[3][3] = {{-1.5, -0.8, -3.0}, {1.2, -0.6, -2.0}, {0.2, 0.7, 1.0}}; /* last one behind the eye */
+    sr_vec3 pos[3];
+    sr_vec4 col[3];
+    for (int i = 0; i < 3; i++) {
+        pos[i] = sr_v3((float)P[i][0], (float)P[i][1], (float)P[i][2]);
+        col[i] = sr_v4(1, 1, 1, 1);
+    }
+    uint32_t idx[3] = {0, 1, 2};
+    sr_mesh m = ts_mesh(3, pos, NULL, col, 1, idx);
+    sr_scene scene = {.projection = sr_mat4_perspective((float)c.fovy, (float)c.aspect, (float)c.n, (float)c.f)};
+    sr_stats st;
+    assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE}, &st),
+                     SR_OK);
+    assert_int_equal(st.triangles_clipped, 1);
+    int judged = 0, hits = 0;
+    for (int y = 0; y < c.h; y++)
+        for (int x = 0; x < c.w; x++) {
+            double d[3], t, u, v;
+            pixel_ray(&c, x, y, d);
+            int hit = ray_tri(d, P[0], P[1], P[2], &t, &u, &v);
+            double dist = t; /* d has z = -1: t is the eye distance */
+            double margin = fmin(fmin(u, v), 1 - u - v);
+            if (hit && dist < c.n) hit = 0;
+            int unsure = (margin > -0.01 && margin < 0.01) || fabs(dist - c.n) < 0.01;
+            if (unsure) continue;
+            judged++;
+            hits += hit;
+            if (covered(fb, x, y) != hit) {
+                ts_dump(fb, "near_plane_clipping");
+                fail_msg("pixel (%d,%d): covered %d, ray caster %d", x, y, covered(fb, x, y), hit);
+            }
+        }
+    assert_true(judged > 2000);
+    assert_true(hits > 200);
+    /* entirely behind the eye: nothing drawn, counted as outside */
+    double Q[3][3] = {{-1, -1, 1}, {1, -1, 1}, {0, 1, 2}};
+    for (int i = 0; i < 3; i++) pos[i] = sr_v3((float)Q[i][0], (float)Q[i][1], (float)Q[i][2]);
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE}, &st),
+                     SR_OK);
+    assert_int_equal(st.triangles_outside, 1);
+    assert_int_equal(st.fragments_tested, 0);
+    assert_int_equal(ts_count_not(fb, 0, 0, 0), 0);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* A slanted triangle in perspective with per-vertex colours: at each
+ * covered pixel, the float colour equals the colour at the 3D point the
+ * pixel's ray hits (barycentric in 3D, ray caster above), within 2e-4; the
+ * affine knob differs from it by far more somewhere. */
+static void test_perspective_correct_interpolation(void **state)
+{
+    (void)state;
+    cam c = {1.2, 1.0, 0.1, 100.0, 40, 40};
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = ts_fb(ctx, c.w, c.h);
+    double P[3][3] = {{-2.0, -1.5, -1.2}, {2.5, -1.0, -9.0}, {-0.5, 2.0, -4.0}};
+    double C[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    sr_vec3 pos[3];
+    sr_vec4 col[3];
+    for (int i = 0; i < 3; i++) {
+        pos[i] = sr_v3((float)P[i][0], (float)P[i][1], (float)P[i][2]);
+        col[i] = sr_v4((float)C[i][0], (float)C[i][1], (float)C[i][2], 1);
+    }
+    uint32_t idx[3] = {0, 1, 2};
+    sr_mesh m = ts_mesh(3, pos, NULL, col, 1, idx);
+    sr_scene scene = {.projection = sr_mat4_perspective((float)c.fovy, (float)c.aspect, (float)c.n, (float)c.f)};
+    sr_draw_desc dd = {.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE};
+    assert_int_equal(sr_draw(ctx, fb, &scene, &dd, NULL), SR_OK);
+    float *persp = malloc(sizeof(float) * 3 * (size_t)(c.w * c.h));
+    memcpy(persp, fb->color, sizeof(float) * 3 * (size_t)(c.w * c.h));
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    dd.interp = SR_INTERP_AFFINE;
+    assert_int_equal(sr_draw(ctx, fb, &scene, &dd, NULL), SR_OK);
+    int checked = 0;
+    double max_affine_err = 0;
+    for (int y = 0; y < c.h; y++)
+        for (int x = 0; x < c.w; x++) {
+            double d[3], t, u, v;
+            pixel_ray(&c, x, y, d);
+            if (!ray_tri(d, P[0], P[1], P[2], &t, &u, &v)) continue;
+            if (fmin(fmin(u, v), 1 - u - v) < 0.02) continue; /* near an edge */
+            const float *got = persp + 3 * (y * c.w + x);
+            const float *aff = fb->color + 3 * (y * c.w + x);
+            double w0 = 1 - u - v;
+            for (int k = 0; k < 3; k++) {
+                double want = w0 * C[0][k] + u * C[1][k] + v * C[2][k];
+                ts_assert_near(got[k], want, 2e-4);
+                max_affine_err = fmax(max_affine_err, fabs(aff[k] - want));
+            }
+            checked++;
+        }
+    assert_true(checked > 300);
+    assert_true(max_affine_err > 0.05); /* the knob really changes something */
+    free(persp);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* The same scene drawn with 1, 2, 3 and 8 threads gives the same bytes. */
+static void test_thread_count_invariance(void **state)
+{
+    (void)state;
+    enum { W = 200, H = 150 };
+    sr_vec3 pos[64];
+    sr_vec4 col[64];
+    uint32_t idx[3 * 60];
+    unsigned seed = 12345;
+    for (int i = 0; i < 64; i++) {
+        seed = seed * 1103515245u + 12345u;
+        float a = (float)(seed >> 8) / 16777216.0f;
+        seed = seed * 1103515245u + 12345u;
+        float b = (float)(seed >> 8) / 16777216.0f;
+        seed = seed * 1103515245u + 12345u;
+        float z = (float)(seed >> 8) / 16777216.0f;
+        pos[i] = sr_v3(a * 2.4f - 1.2f, b * 2.4f - 1.2f, z);
+        col[i] = sr_v4(a, b, z, 1);
+    }
+    for (int i = 0; i < 60; i++) {
+        idx[3 * i] = (uint32_t)i;
+        idx[3 * i + 1] = (uint32_t)(i + 1);
+        idx[3 * i + 2] = (uint32_t)(i + 3);
+    }
+    sr_mesh m = ts_mesh(64, pos, NULL, col, 60, idx);
+    sr_scene scene = {0};
+    uint8_t *ref = NULL;
+    int counts[4] = {1, 2, 3, 8};
+    for (int k = 0; k < 4; k++) {
+        sr_context *ctx = NULL;
+        assert_int_equal(sr_context_create(&(sr_context_desc){.threads = counts[k]}, &ctx), SR_OK);
+        sr_framebuffer *fb = ts_fb(ctx, W, H);
+        assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE}, NULL),
+                         SR_OK);
+        if (!ref) {
+            ref = malloc(W * H * 4);
+            memcpy(ref, fb->rgba8, W * H * 4);
+            assert_true(ts_count_not(fb, 0, 0, 0) > 1000);
+        } else {
+            assert_memory_equal(ref, fb->rgba8, W * H * 4);
+        }
+        sr_framebuffer_destroy(fb);
+        sr_context_destroy(ctx);
+    }
+    free(ref);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_top_left_d3d_example),
+        cmocka_unit_test(test_coverage_matches_inside_test),
+        cmocka_unit_test(test_shared_edge_exactly_once),
+        cmocka_unit_test(test_culling),
+        cmocka_unit_test(test_depth_order),
+        cmocka_unit_test(test_near_plane_clipping),
+        cmocka_unit_test(test_perspective_correct_interpolation),
+        cmocka_unit_test(test_thread_count_invariance),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
