@@ -150,3 +150,29 @@ clean:
 	rm -rf build out
 
 -include $(LIB_OBJ:.o=.d)
+
+# ---- issue 8: fuzzing and determinism -------------------------------------
+# make fuzz          build tests/fuzz/*.c as libFuzzer targets (clang, ASan +
+#                    UBSan, the library compiled in) and run each for
+#                    FUZZ_SECONDS with its seed corpus (tools/fuzz.sh).
+# make determinism   render tools/determinism.c's scene with CC at -O0 and
+#                    -O2 and with clang, and compare the image hashes.
+FUZZ_CC ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_SRC := $(sort $(wildcard tests/fuzz/*.c))
+FUZZ_BIN := $(FUZZ_SRC:tests/fuzz/%.c=build/fuzz/%)
+FUZZ_CFLAGS := $(STD) -O1 -g -Iinclude -Isrc -fsanitize=fuzzer,address,undefined \
+               -fno-sanitize-recover=all -fno-omit-frame-pointer
+LIB_HDR := $(wildcard include/*.h include/softrast/*.h src/*.h src/lighting/*.h)
+
+build/fuzz/%: tests/fuzz/%.c $(LIB_SRC) $(LIB_HDR) $(BUILD)/.deps-stb
+	@mkdir -p $(@D)
+	@$(if $(Q),echo "  FUZZ    $@")
+	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -o $@ $< $(LIB_SRC) -lm -pthread
+
+fuzz: $(FUZZ_BIN)
+	@tools/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BIN)
+
+DET_CCS ?= $(CC) $(if $(shell command -v clang 2>/dev/null),clang)
+determinism: $(BUILD)/.deps-stb
+	@tools/determinism.sh "$(DET_CCS)"

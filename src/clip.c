@@ -16,16 +16,22 @@
  * w >= near > 0 after near clipping anyway. */
 #define SR__W_EPSILON 1e-7f
 
-static float plane_distance(sr_vec4 c, int plane, float gx, float gy)
+/* Signed distances in double: the clipper sees vertices up to 2^64 (vertex.c
+ * rejects larger), and in float the distance of a vertex millions of
+ * pixels away (and the intersection computed from it) would be off by half
+ * a pixel at the screen. In double the clipped vertex is the correctly
+ * rounded float of the exact intersection. */
+static double plane_distance(sr_vec4 c, int plane, float gx, float gy)
 {
+    const double x = c.x, y = c.y, z = c.z, w = c.w;
     switch (plane) {
-    case 0: return c.w - SR__W_EPSILON;  /* SR__CLIP_W */
-    case 1: return c.w - c.z;           /* near: z/w <= 1 */
-    case 2: return c.z;                 /* far: z/w >= 0 */
-    case 3: return c.x + gx * c.w;      /* left */
-    case 4: return gx * c.w - c.x;      /* right */
-    case 5: return c.y + gy * c.w;      /* bottom */
-    default: return gy * c.w - c.y;     /* top */
+    case 0: return w - (double)SR__W_EPSILON;  /* SR__CLIP_W */
+    case 1: return w - z;                      /* near: z/w <= 1 */
+    case 2: return z;                          /* far: z/w >= 0 */
+    case 3: return x + (double)gx * w;         /* left */
+    case 4: return (double)gx * w - x;         /* right */
+    case 5: return y + (double)gy * w;         /* bottom */
+    default: return (double)gy * w - y;        /* top */
     }
 }
 
@@ -36,14 +42,18 @@ unsigned sr__clip_outcode(sr_vec4 c, float gx, float gy)
 {
     unsigned code = 0;
     for (int p = 0; p < 7; p++)
-        if (!(plane_distance(c, p, gx, gy) >= 0.0f)) code |= plane_bit[p];
+        if (!(plane_distance(c, p, gx, gy) >= 0.0)) code |= plane_bit[p];
     return code;
 }
 
-static void lerp_vertex(const sr__vtx *in, const sr__vtx *out, float t, int nvar, sr__vtx *r)
+static float lerp_d(float a, float b, double t) { return (float)((double)a + ((double)b - (double)a) * t); }
+
+static void lerp_vertex(const sr__vtx *in, const sr__vtx *out, double t, int nvar, sr__vtx *r)
 {
-    r->clip = sr_vec4_lerp(in->clip, out->clip, t);
-    for (int k = 0; k < nvar; k++) r->var[k] = in->var[k] + (out->var[k] - in->var[k]) * t;
+    r->clip = sr_v4(lerp_d(in->clip.x, out->clip.x, t), lerp_d(in->clip.y, out->clip.y, t),
+                    lerp_d(in->clip.z, out->clip.z, t), lerp_d(in->clip.w, out->clip.w, t));
+    const float tf = (float)t;
+    for (int k = 0; k < nvar; k++) r->var[k] = in->var[k] + (out->var[k] - in->var[k]) * tf;
 }
 
 int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float gx, float gy, sr__vtx *out)
@@ -59,9 +69,9 @@ int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float 
         for (int i = 0; i < count; i++) {
             const sr__vtx *a = &src[i];
             const sr__vtx *b = &src[(i + 1) % count];
-            float da = plane_distance(a->clip, p, gx, gy);
-            float db = plane_distance(b->clip, p, gx, gy);
-            bool ain = da >= 0.0f, bin = db >= 0.0f;
+            double da = plane_distance(a->clip, p, gx, gy);
+            double db = plane_distance(b->clip, p, gx, gy);
+            bool ain = da >= 0.0, bin = db >= 0.0;
             if (ain) dst[m++] = *a;
             if (ain != bin && m < SR__MAX_CLIP_VERTS) {
                 if (ain)

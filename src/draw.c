@@ -155,6 +155,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         sr_vec3 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
         bool have_color = !(constant && pl->shading == SR_SHADING_FLAT);
         sr_vec3 tri_color = draw_color;
+        int degenerate_pieces = 0;
         for (int k = 1; k + 1 < np; k++) {
             if (ntris == tri_cap) {
                 size_t cap = tri_cap ? tri_cap * 2 : (size_t)nt + 16;
@@ -171,7 +172,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
                 break; /* the pieces of one triangle all face the same way */
             }
             if (res == SR__SETUP_DEGENERATE) {
-                if (np == 3) st.triangles_degenerate++;
+                degenerate_pieces++;
                 continue;
             }
             if (res == SR__SETUP_EMPTY) continue;
@@ -189,6 +190,9 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
             ntris++;
             st.triangles_rasterized++;
         }
+        /* zero area is a property of the source triangle: count it once,
+         * also when clipping cut it into (equally flat) pieces */
+        if (degenerate_pieces == np - 2) st.triangles_degenerate++;
     }
 
     /* ---- coverage, fragments, output ---- */

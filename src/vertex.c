@@ -29,6 +29,14 @@ sr_vec3 sr__orthonormal_tangent(sr_vec3 n, sr_vec3 t)
     return o;
 }
 
+/* A position is usable when every eye and clip coordinate is at most 2^64
+ * in magnitude (false for NaN and Inf). Beyond that the clipper's plane
+ * distances (up to 2^20 w for the guard band) and their differences can
+ * overflow to inf, and t = d_in / (d_in - d_out) becomes inf/inf = NaN:
+ * such vertices (1e30, FLT_MAX) are rejected like NaN ones, and their
+ * triangles counted in triangles_rejected. */
+static bool coord_ok(float v) { return fabsf(v) <= 18446744073709551616.0f; }
+
 void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out, uint8_t *valid,
                     sr__counters *c, uint64_t *lit)
 {
@@ -43,8 +51,8 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
         sr__vtx *v = &out[i];
         v->clip = clip;
         eye_out[i] = eye;
-        valid[i] = sr_vec3_isfinite(eye) && isfinite(clip.x) && isfinite(clip.y) && isfinite(clip.z) &&
-                   isfinite(clip.w);
+        valid[i] = coord_ok(eye.x) && coord_ok(eye.y) && coord_ok(eye.z) && coord_ok(clip.x) && coord_ok(clip.y) &&
+                   coord_ok(clip.z) && coord_ok(clip.w);
         if (!valid[i]) continue;
         sr_vec3 n = sr_v3(0, 0, 0), t = sr_v3(0, 0, 0), b = sr_v3(0, 0, 0);
         float handed = 1.0f;

@@ -1,0 +1,39 @@
+#!/bin/sh
+# fuzz.sh SECONDS TARGET...: runs each libFuzzer target for SECONDS
+# (issue 8). The working corpus is build/fuzz/corpus/<name> (seeded from
+# tests/fuzz/corpus/<name> and, for the OBJ target, data/models/*.obj);
+# crashes are written to out/fuzz/<name>-crash-* and fail the run, and each
+# run's last status line (executions, coverage) goes to out/fuzz/<name>.log.
+# Turn a crash into a regression test: copy the file into
+# tests/fuzz/regressions/<name>/ (tests/test_robust_fuzz_regressions.c
+# replays every file there).
+set -eu
+secs=$1
+shift
+mkdir -p out/fuzz
+status=0
+for bin in "$@"; do
+    name=$(basename "$bin")
+    short=${name#fuzz_}
+    corpus=build/fuzz/corpus/$short
+    mkdir -p "$corpus"
+    for seeds in tests/fuzz/corpus/$short tests/fuzz/regressions/$short; do
+        [ -d "$seeds" ] && cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true
+    done
+    if [ "$short" = obj ]; then
+        for f in data/models/*.obj; do [ -f "$f" ] && cp -n "$f" "$corpus"/ || true; done
+    fi
+    if [ "$short" = ppm ]; then
+        for f in $(find data tests -name '*.ppm' 2>/dev/null); do cp -n "$f" "$corpus"/ || true; done
+    fi
+    echo "== fuzz $name for ${secs}s (corpus $corpus)"
+    if ! "$bin" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="out/fuzz/$short-" \
+            -max_len=65536 "$corpus" >"out/fuzz/$short.log" 2>&1; then
+        echo "fuzz: $name FAILED; see out/fuzz/$short.log and out/fuzz/$short-*" >&2
+        tail -30 "out/fuzz/$short.log" >&2
+        status=1
+    fi
+    grep -E '^#[0-9]+' "out/fuzz/$short.log" | tail -1 || true
+    grep -E 'stat::number_of_executed_units' "out/fuzz/$short.log" || true
+done
+exit $status
