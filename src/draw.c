@@ -114,7 +114,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     sr_vec3 draw_color = sr_v3(0, 0, 0);
     sr__counters fc;
     memset(&fc, 0, sizeof fc);
-    if (constant && pl->shading != SR_SHADING_FLAT) {
+    if (constant && !s->face_lighting) {
         /* one colour for the whole draw: no light can vary over it */
         draw_color = pl->shading == SR_SHADING_UNLIT
                          ? s->material.diffuse
@@ -153,7 +153,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
             for (int k = 0; k < 3; k++) pv[k] = tv[k];
         }
         sr_vec3 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
-        bool have_color = !(constant && pl->shading == SR_SHADING_FLAT);
+        bool have_color = !s->face_lighting;
         sr_vec3 tri_color = draw_color;
         for (int k = 1; k + 1 < np; k++) {
             if (ntris == tri_cap) {

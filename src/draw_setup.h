@@ -12,6 +12,7 @@ typedef struct sr__draw_setup {
     sr_mat3 normal_matrix;
     bool mirrored, front_cw, orthographic, local_viewer;
     bool constant_color, perspective;
+    bool face_lighting;         /* flat: light once per face (else once per draw) */
     int subpixel_bits;
     const sr_lighting_model *model_ptr;
     const void *params;

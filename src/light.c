@@ -31,7 +31,12 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
     l.diffuse = in->diffuse;
     l.specular = in->specular;
     bool positional = in->kind != SR_LIGHT_DIRECTIONAL;
-    l.attenuation = positional && in->attenuation && (in->k0 != 0.0f || in->k1 != 0.0f || in->k2 != 0.0f);
+    /* att is identically 1 when off, when k = (0,0,0) (the documented
+     * meaning) and when k = (1,0,0) (GL's default: 1/(1 + 0d + 0d^2) is 1
+     * exactly for every finite d), so no arithmetic is spent on it. */
+    bool k_zero = in->k0 == 0.0f && in->k1 == 0.0f && in->k2 == 0.0f;
+    bool k_one = in->k0 == 1.0f && in->k1 == 0.0f && in->k2 == 0.0f;
+    l.attenuation = positional && in->attenuation && !k_zero && !k_one;
     l.k0 = in->k0;
     l.k1 = in->k1;
     l.k2 = in->k2;
@@ -53,6 +58,33 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
      * is the same at every point (Mesa's _h_inf_norm). */
     if (!positional && !local_viewer) l.half_inf = sr_vec3_normalize(sr_vec3_add(l.to_light, sr_v3(0, 0, 1)));
     *out = l;
+}
+
+/* The general path (sr_draw_desc.force_general) skips nothing: the model is
+ * called for every light at every point, with the specular term whenever the
+ * model has one, and every positional light runs the attenuation formula
+ * and the cone test. Where the plan would have skipped them they are run
+ * with values that give the skipped result exactly (k = (1,0,0): att = 1;
+ * a cone with cos_cutoff 0 and exponent 0: sd >= 0 always passes, spot = 1;
+ * zero colours: zero terms), so the bytes equal the specialised path's and
+ * the difference shows only in the counters. */
+void sr__light_generalize(sr__light *l, bool model_has_specular)
+{
+    l->eval = true;
+    l->specular_on = model_has_specular;
+    if (l->kind == SR_LIGHT_DIRECTIONAL) return;
+    if (!l->attenuation) {
+        l->attenuation = true;
+        l->k0 = 1.0f;
+        l->k1 = 0.0f;
+        l->k2 = 0.0f;
+    }
+    if (!l->cone) {
+        l->cone = true;
+        l->cos_cutoff = 0.0f;
+        l->spot_exponent = 0.0f;
+        l->smooth_edge = false;
+    }
 }
 
 bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *s, sr__counters *c)

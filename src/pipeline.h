@@ -117,6 +117,8 @@ typedef struct sr__raster_counts {
 /* light.c */
 void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_material *m,
                        bool model_has_specular, bool model_has_diffuse, bool local_viewer, sr__light *out);
+/* The general path: evaluate everything the plan could skip (see light.c). */
+void sr__light_generalize(sr__light *l, bool model_has_specular);
 /* Fills the sample of light l at eye point P; counts attenuation and spot
  * work in c. Returns false when the light contributes nothing (outside the
  * cone): sample->spot is then 0. */

@@ -104,7 +104,8 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
     pl->off_color = pl->off_normal = pl->off_position = pl->off_tangent = pl->off_uv = -1;
     pl->shading = draw->shading;
     pl->orthographic = s.orthographic;
-    pl->general = draw->force_general;
+    const bool general = draw->force_general;
+    pl->general = general;
     unsigned needs = m->model ? m->model->needs
                               : (SR_NEEDS_VIEW | SR_NEEDS_HALF | SR_NEEDS_SPECULAR | SR_NEEDS_DIFFUSE);
     pl->model_needs = needs;
@@ -143,7 +144,10 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
             bool contributes = pl_l->eval || nonzero3(pl_l->ambient_term);
             if (pl_l->attenuation && contributes) pl->effects |= SR_EFFECT_ATTENUATION;
             if (pl_l->cone && contributes) pl->effects |= SR_EFFECT_SPOT;
-            if (!contributes) s.light_count--; /* nothing to add: drop it */
+            if (general) /* keep it and skip nothing (light.c) */
+                sr__light_generalize(&s.lights[k], model_spec || !(needs & SR_NEEDS_DIFFUSE));
+            else if (!contributes)
+                s.light_count--; /* nothing to add: drop it */
         }
         pl->light_count = s.light_count;
     }
@@ -156,7 +160,10 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
     if (needs_view && local_viewer) pl->effects |= SR_EFFECT_VIEW_VECTOR;
     if (lighting && (needs & SR_NEEDS_TANGENT)) pl->effects |= SR_EFFECT_TANGENT;
     if (lighting && (needs & SR_NEEDS_UV)) pl->effects |= SR_EFFECT_UV;
-    s.shader.need_tangent = (pl->effects & SR_EFFECT_TANGENT) != 0;
+    s.shader.need_tangent = general || (pl->effects & SR_EFFECT_TANGENT) != 0;
+    /* The general path lights every point and interpolates every varying
+     * the mesh can supply; what it adds is exactly zero (light.c). */
+    bool shaded = lighting || varying_ambient || general;
 
     /* which floats the fragments interpolate */
     int n = 0;
@@ -174,7 +181,7 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
         constant = true;
         break;
     case SR_SHADING_GOURAUD:
-        if (lighting || varying_ambient) {
+        if (shaded) {
             pl->off_color = n;
             n += 3;
             pl->vertex_lighting = true;
@@ -183,18 +190,18 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
         }
         break;
     case SR_SHADING_PHONG:
-        if (lighting || varying_ambient) {
+        if (shaded) {
             pl->off_normal = n;
             n += 3;
-            if (any_positional_eval || varying_ambient || (pl->effects & SR_EFFECT_VIEW_VECTOR)) {
+            if (general || any_positional_eval || varying_ambient || (pl->effects & SR_EFFECT_VIEW_VECTOR)) {
                 pl->off_position = n;
                 n += 3;
             }
-            if (pl->effects & SR_EFFECT_TANGENT) {
+            if (general || (pl->effects & SR_EFFECT_TANGENT)) {
                 pl->off_tangent = n;
                 n += 4;
             }
-            if ((pl->effects & SR_EFFECT_UV) && mesh->uvs) {
+            if ((general || (pl->effects & SR_EFFECT_UV)) && mesh->uvs) {
                 pl->off_uv = n;
                 n += 2;
             }
@@ -222,6 +229,9 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
     else
         pl->variant = perspective ? SR_VARIANT_COLOR_PERSPECTIVE : SR_VARIANT_COLOR_AFFINE;
     s.constant_color = constant;
+    /* flat: light each face, unless nothing varies over the draw (only
+     * ambient light): then one colour for all, like Gouraud's constant */
+    s.face_lighting = draw->shading == SR_SHADING_FLAT && shaded;
     s.perspective = perspective;
 
     /* the shader */

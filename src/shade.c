@@ -34,15 +34,13 @@ float sr__pow_spec(float base, float exponent, int pow_int)
     return r < 1e-30f ? 0.0f : r;
 }
 
-static sr_light_terms gl_terms(const sr__shader *sh, const sr__light *l, const sr_light_sample *s, sr_vec3 N, sr_vec3 V,
-                               sr__counters *c)
+static sr_light_terms gl_terms(const sr__shader *sh, const sr__light *l, const sr_light_sample *s, sr_vec3 N, sr_vec3 V)
 {
     sr_light_terms t = {{0, 0, 0}, {0, 0, 0}};
     float ndl = s->n_dot_l;
     if (!(ndl > 0.0f)) return t; /* f_i = 0: no diffuse, no specular */
     t.diffuse = sr_vec3_scale(sr_vec3_mul(sh->material->diffuse, l->diffuse), ndl);
     if (l->specular_on) {
-        c->specular_evals++;
         sr_vec3 h;
         if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
             h = l->half_inf;
@@ -90,17 +88,19 @@ sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3
         sr_light_terms t = {{0, 0, 0}, {0, 0, 0}};
         if (lit && l->eval) {
             c->light_evals[l->kind]++;
+            /* counted where the term is asked for, the same for every
+             * model (each gates it on n.l > 0 itself) */
+            if (l->specular_on) c->specular_evals++;
             s.n_dot_l = sr_vec3_dot(N, s.L);
             if (sh->model) {
                 surf.specular = l->specular_on;
-                if (l->specular_on) c->specular_evals++;
                 t = sh->model->eval(&surf, &s);
                 /* A user model is trusted with nothing: a NaN or negative term
                  * must never reach a pixel. */
                 if (!finite_nonneg3(t.diffuse)) t.diffuse = sr_v3(0, 0, 0);
                 if (!finite_nonneg3(t.specular)) t.specular = sr_v3(0, 0, 0);
             } else {
-                t = gl_terms(sh, l, &s, N, V, c);
+                t = gl_terms(sh, l, &s, N, V);
             }
         } else {
             s.n_dot_l = sr_vec3_dot(N, s.L);
