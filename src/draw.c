@@ -62,6 +62,28 @@ static void run_tile(void *arg, int t)
     j->counts[t] = c;
 }
 
+/* Probe: would this culled triangle have covered the probe pixel? Set it
+ * up again without culling and test the pixel. */
+static void report_culled(const sr__draw_setup *s, const sr_framebuffer *fb, const sr__vtx *const *pv, int np, int nvar,
+                          int source, sr_vec3 fn)
+{
+    const sr_probe *pr = s->draw.probe;
+    for (int k = 1; k + 1 < np; k++) {
+        sr__tri t;
+        if (sr__setup_triangle(pv[0], pv[k], pv[k + 1], nvar, fb->width, fb->height, s->subpixel_bits, SR_CULL_NONE,
+                               s->front_cw, s->perspective, &t) != SR__SETUP_OK)
+            continue;
+        if (!sr__raster_covers(&t, pr->x, pr->y)) continue;
+        sr_probe_hit h;
+        memset(&h, 0, sizeof h);
+        h.event = SR_PROBE_CULLED;
+        h.triangle = source;
+        h.face_normal = fn;
+        pr->hit(pr->user, &h);
+        return;
+    }
+}
+
 /* Eye-space face normal of a triangle, pointing to its front side. */
 static sr_vec3 face_normal(sr_vec3 p0, sr_vec3 p1, sr_vec3 p2, bool front_cw)
 {
@@ -168,6 +190,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
                                          s->draw.cull, s->front_cw, s->perspective, t);
             if (res == SR__SETUP_CULLED) {
                 st.triangles_culled++;
+                if (s->draw.probe) report_culled(s, fb, pv, np, nvar, i, fn);
                 break; /* the pieces of one triangle all face the same way */
             }
             if (res == SR__SETUP_DEGENERATE) {
@@ -186,6 +209,10 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
             t->flat_color = tri_color;
             t->face_normal = fn;
             t->source = i;
+            t->vid[0] = ia;
+            t->vid[1] = ib;
+            t->vid[2] = ic;
+            t->clipped = np > 3 || (ga | gb | gc) != 0;
             ntris++;
             st.triangles_rasterized++;
         }
@@ -208,7 +235,16 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     int tiles_x = (fb->width + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
     int tiles_y = (fb->height + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
     int ntiles = tiles_x * tiles_y;
-    if (ctx->threads <= 1 || ntiles <= 1 || ntris == 0) {
+    rs.probe = s->draw.probe;
+    rs.eye = eye;
+    rs.verts = verts;
+    rs.mesh = mesh;
+    rs.normal_matrix = s->normal_matrix;
+    if (rs.probe) {
+        /* one pixel, the same arithmetic: see sr_probe in render.h */
+        if (rs.probe->x >= 0 && rs.probe->y >= 0 && rs.probe->x < fb->width && rs.probe->y < fb->height)
+            for (size_t i = 0; i < ntris; i++) sr__raster_probe(&rs, &tris[i], &total);
+    } else if (ctx->threads <= 1 || ntiles <= 1 || ntris == 0) {
         for (size_t i = 0; i < ntris; i++)
             sr__raster_triangle(&rs, &tris[i], 0, 0, fb->width - 1, fb->height - 1, &total);
     } else {

@@ -17,7 +17,7 @@
 
 /* Most floats a vertex carries between stages: colour 3, normal 3,
  * eye position 3, tangent 4, uv 2. */
-#define SR__MAX_VARYINGS 16
+#define SR__MAX_VARYINGS SR_MAX_VARYINGS
 /* 3 vertices + one per clipping plane (w > 0, near, far, 4 guard-band sides). */
 #define SR__MAX_CLIP_VERTS 10
 #define SR__TILE_SIZE 64
@@ -92,6 +92,9 @@ typedef struct sr__tri {
     sr_vec3 flat_color;        /* flat / constant variants */
     sr_vec3 face_normal;       /* eye space, for Phong fallbacks */
     int source;                /* index of the mesh triangle */
+    uint32_t vid[3];           /* its mesh vertices (probe reports) */
+    bool swapped;              /* setup exchanged vertices 1 and 2 */
+    bool clipped;              /* a piece of a clipped triangle */
     float v0[SR__MAX_VARYINGS], d1[SR__MAX_VARYINGS], d2[SR__MAX_VARYINGS];
 } sr__tri;
 
@@ -106,6 +109,11 @@ typedef struct sr__raster_state {
     bool constant;              /* one colour per triangle */
     bool perspective;           /* perspective-correct varyings */
     int nvar;
+    const sr_probe *probe;      /* probing one pixel (render.h) */
+    const sr_vec3 *eye;         /* per vertex, for probe reports */
+    const sr__vtx *verts;
+    const sr_mesh *mesh;
+    sr_mat3 normal_matrix;
 } sr__raster_state;
 
 /* Per-tile (or per-call) accumulators. */
@@ -143,7 +151,11 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
                        int width, int height, int subpixel_bits, sr_cull cull, bool front_cw,
                        bool perspective, sr__tri *out);
 
-/* raster.c: rasterises tri over the pixel rectangle [rx0,rx1] x [ry0,ry1]. */
+/* raster.c: rasterises tri over the pixel rectangle [rx0,rx1] x [ry0,ry1]
+ * (sr__raster_probe: the same arithmetic at the probe pixel only, with
+ * reports; sr__raster_covers: whether tri covers pixel (x, y)). */
+void sr__raster_probe(const sr__raster_state *rs, const sr__tri *tri, sr__raster_counts *counts);
+bool sr__raster_covers(const sr__tri *tri, int x, int y);
 void sr__raster_triangle(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
                          sr__raster_counts *counts);
 

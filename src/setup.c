@@ -56,6 +56,7 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
     bool front = (area2 < 0) != front_cw;
     if ((cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front)) return SR__SETUP_CULLED;
     int i1 = 1, i2 = 2;
+    t->swapped = area2 < 0;
     if (area2 < 0) { /* make the orientation positive; keep vertex 0 first */
         i1 = 2;
         i2 = 1;

@@ -10,7 +10,9 @@
  * The same function serves flat (per face), Gouraud (per vertex) and Phong
  * (per pixel) shading, so the three modes differ only in where it runs.
  */
-#include "pipeline.h"
+#include <string.h>
+#include "draw_setup.h"
+#include "vertex.h"
 
 /* x^e for the specular exponent. Integer exponents (the common case) use
  * repeated squaring: faster than powf and the same bits on every libm.
@@ -122,4 +124,48 @@ sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3
         }
     }
     return col;
+}
+
+sr_result sr_shade_point(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, const sr_shade_input *in,
+                         sr_shade_report *out)
+{
+    if (!ctx) return SR_ERR_NULL;
+    if (!in || !out) return sr__error(ctx, SR_ERR_NULL, "sr_shade_point: in and out must not be NULL");
+    sr__draw_setup *s = sr__malloc(ctx, sizeof *s);
+    sr__light_trace *lt = sr__calloc(ctx, SR_MAX_LIGHTS, sizeof *lt);
+    if (!s || !lt) {
+        sr__free(ctx, s);
+        sr__free(ctx, lt);
+        return sr__error(ctx, SR_ERR_NOMEM, "sr_shade_point: out of memory");
+    }
+    sr_result r = sr__draw_resolve(ctx, scene, draw, s);
+    if (r == SR_OK) {
+        sr__counters c;
+        memset(&c, 0, sizeof c);
+        memset(out, 0, sizeof *out);
+        sr__shade_trace tr = {.light_count = s->shader.light_count, .lights = lt};
+        sr_vec3 t = in->tangent, b = in->bitangent;
+        if (t.x == 0.0f && t.y == 0.0f && t.z == 0.0f) {
+            /* the pipeline's own fallback frame when a mesh has no tangents */
+            t = sr__tangent_from_normal(in->normal);
+            b = sr_vec3_cross(in->normal, t);
+        }
+        out->color = sr__shade(&s->shader, in->position, in->normal, t, b, in->uv, &c, &tr);
+        out->base = tr.base;
+        out->light_count = s->shader.light_count;
+        for (int i = 0; i < out->light_count; i++) {
+            sr_light_report *o = &out->lights[i];
+            o->light = s->light_index[i];
+            o->distance = lt[i].distance;
+            o->attenuation = lt[i].attenuation;
+            o->spot = lt[i].spot;
+            o->n_dot_l = lt[i].n_dot_l;
+            o->ambient = lt[i].ambient;
+            o->diffuse = lt[i].diffuse;
+            o->specular = lt[i].specular;
+        }
+    }
+    sr__free(ctx, lt);
+    sr__free(ctx, s);
+    return r;
 }

@@ -84,6 +84,45 @@ typedef enum sr_interp {
                                  "fastest" hint): an accuracy knob */
 } sr_interp;
 
+/* ---- probing one pixel (what `softrast explain` is built on) ---- */
+
+#define SR_MAX_VARYINGS 16
+
+typedef enum sr_probe_event {
+    SR_PROBE_FRAGMENT = 0,    /* a triangle covers the pixel; depth tested */
+    SR_PROBE_CULLED           /* a culled triangle would have covered it */
+} sr_probe_event;
+
+typedef struct sr_probe_hit {
+    sr_probe_event event;
+    int triangle;             /* index of the mesh triangle */
+    float lambda[3];          /* screen-space barycentrics of the pixel centre */
+    float weight[3];          /* interpolation weights used (perspective-
+                                 corrected unless affine or orthographic) */
+    bool clipped;             /* the triangle was clipped: lambda and weight
+                                 refer to the clipped piece's vertices, not
+                                 to the triangle's own */
+    float depth;              /* the fragment's reversed depth */
+    float stored_depth;       /* the depth buffer before the test */
+    bool passed;              /* depth test result */
+    sr_vec3 normal;           /* Phong: the normal that was lit (after
+                                 renormalisation or the face-normal fallback) */
+    sr_vec3 position;         /* Phong: eye-space position that was lit
+                                 (zero when the plan did not interpolate it) */
+    sr_vec3 face_normal;      /* eye space */
+    sr_vec3 color;            /* colour computed for the pixel, unclamped */
+    uint8_t rgba[4];          /* the bytes written (when passed) */
+    sr_vec3 eye_position[3];  /* the triangle's vertices, eye space */
+    sr_vec3 eye_normal[3];    /* their transformed unit normals (or zero) */
+    sr_vec3 vertex_color[3];  /* Gouraud: their lit colours; unlit: theirs */
+} sr_probe_hit;
+
+typedef struct sr_probe {
+    int x, y;                 /* the pixel */
+    void (*hit)(void *user, const sr_probe_hit *hit); /* called in order */
+    void *user;
+} sr_probe;
+
 typedef struct sr_draw_desc {
     const sr_mesh *mesh;      /* required */
     sr_mat4 model;            /* object -> world; all-zero means identity */
@@ -103,6 +142,11 @@ typedef struct sr_draw_desc {
                                  off: interpolate unclamped, clamp per pixel */
     bool force_general;       /* run the general path even where a
                                  specialised one exists (same result) */
+    const sr_probe *probe;    /* when set, the draw touches ONLY pixel
+                                 (probe->x, probe->y) and reports every
+                                 triangle covering it. Because each pixel is a
+                                 pure function of the inputs, the pixel gets
+                                 exactly the bytes a full draw gives it. */
 } sr_draw_desc;
 
 /* ---- statistics ---- */
@@ -143,6 +187,36 @@ typedef struct sr_stats {
  * Bad geometry (NaN vertices, indices out of range) is not an error: those
  * triangles are rejected and counted, everything else draws. */
 sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, const sr_draw_desc *draw, sr_stats *stats);
+
+/* ---- the lighting equation at one point, term by term ---- */
+
+typedef struct sr_light_report {
+    int light;                /* index into scene->lights */
+    float distance, attenuation, spot, n_dot_l;
+    sr_vec3 ambient, diffuse, specular; /* already scaled by att * spot */
+} sr_light_report;
+
+typedef struct sr_shade_report {
+    sr_vec3 base;             /* emission + material ambient x global ambient */
+    int light_count;          /* lights that can contribute (see sr_plan) */
+    sr_light_report lights[SR_MAX_LIGHTS];
+    sr_vec3 color;            /* base + every light's terms, unclamped */
+} sr_shade_report;
+
+typedef struct sr_shade_input {
+    sr_vec3 position;         /* eye space */
+    sr_vec3 normal;           /* eye space, unit (zero: ambient terms only) */
+    sr_vec3 tangent, bitangent; /* only for models that need a tangent frame;
+                                 zero: the frame sr_draw builds from the
+                                 normal for meshes without tangents */
+    sr_vec2 uv;
+} sr_shade_input;
+
+/* Evaluates the draw's lighting at one eye-space point with exactly the code
+ * sr_draw uses (same lights, model, guards), returning every term.
+ * Errors: those of sr_draw's validation, SR_ERR_NULL, SR_ERR_NOMEM. */
+sr_result sr_shade_point(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, const sr_shade_input *in,
+                         sr_shade_report *out);
 
 #ifdef __cplusplus
 }
