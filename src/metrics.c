@@ -79,8 +79,9 @@ sr_result sr_error_measure(sr_context *ctx, const sr_framebuffer *test, const sr
         out->max = max;
         out->over_1_255 = (double)over / (double)both;
         qsort(errs, both, sizeof *errs, cmp_float);
-        /* nearest rank: the ceil(0.99 n)-th smallest */
-        size_t rank = (size_t)ceil(0.99 * (double)both);
+        /* nearest rank: the ceil(0.99 n)-th smallest (0.99 n computed in
+         * integers: 0.99 is not a binary fraction) */
+        size_t rank = (99 * both + 99) / 100;
         if (rank < 1) rank = 1;
         out->p99 = (double)errs[rank - 1];
     }

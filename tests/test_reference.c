@@ -1,0 +1,425 @@
+/* test_reference.c: the exact reference renderer (src/reference.c).
+ *
+ * Each expected value is computed here independently of the library: the
+ * camera ray by hand from the field of view, the intersection by the
+ * quadratic formula or by sphere tracing a signed distance field, and the
+ * GL Blinn-Phong lighting equation written out term by term in double.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include "support.h"
+#include "scenes.h"
+
+#define W 64
+#define H 48
+#define FOVY 0.7f
+#define ZNEAR 0.5f
+#define ZFAR 20.0f
+
+typedef struct v3d { double x, y, z; } v3d;
+static v3d d3(double x, double y, double z) { v3d r = {x, y, z}; return r; }
+static v3d sub(v3d a, v3d b) { return d3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static v3d add(v3d a, v3d b) { return d3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static v3d scl(v3d a, double s) { return d3(a.x * s, a.y * s, a.z * s); }
+static double dot(v3d a, v3d b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static v3d unit(v3d a) { return scl(a, 1.0 / sqrt(dot(a, a))); }
+
+/* Eye-space direction of the ray through pixel centre (x, y). */
+static v3d pixel_ray(int x, int y)
+{
+    double t = tan(0.5 * (double)FOVY), aspect = (double)W / (double)H;
+    double xn = 2.0 * (x + 0.5) / W - 1.0, yn = 1.0 - 2.0 * (y + 0.5) / H;
+    return d3(xn * t * aspect, yn * t, -1.0);
+}
+
+/* Reversed depth of eye point P under sr_mat4_perspective(FOVY, W/H, n, f):
+ * with d = -z: z_ndc = n (f - d) / (d (f - n)), 1 at near, 0 at far. */
+static double reversed_depth(v3d P)
+{
+    double d = -P.z, n = ZNEAR, f = ZFAR;
+    return n * (f - d) / (d * (f - n));
+}
+
+static const v3d sphere_c = {0.3, -0.2, -4.0};
+static const double sphere_r = 1.2;
+static const v3d point_light = {2.0, 3.0, 0.0}; /* eye space */
+static const v3d dir_light_to = {-0.48, 0.6, 0.64}; /* unit, towards the light */
+
+static sr_material test_material(void)
+{
+    sr_material m = sr_material_default();
+    m.ambient = sr_v3(0.1f, 0.1f, 0.12f);
+    m.diffuse = sr_v3(0.6f, 0.3f, 0.2f);
+    m.specular = sr_v3(0.5f, 0.5f, 0.5f);
+    m.emission = sr_v3(0.02f, 0.0f, 0.0f);
+    m.shininess = 40.0f;
+    return m;
+}
+
+static void test_scene(sr_scene *sc, sr_light lights[2])
+{
+    memset(lights, 0, 2 * sizeof *lights);
+    lights[0].kind = SR_LIGHT_POINT;
+    lights[0].space = SR_SPACE_EYE;
+    lights[0].position = sr_v3((float)point_light.x, (float)point_light.y, (float)point_light.z);
+    lights[0].diffuse = sr_v3(0.8f, 0.8f, 0.8f);
+    lights[0].specular = sr_v3(1.0f, 1.0f, 1.0f);
+    lights[0].ambient = sr_v3(0.1f, 0.1f, 0.1f);
+    lights[1].kind = SR_LIGHT_DIRECTIONAL;
+    lights[1].space = SR_SPACE_EYE;
+    lights[1].direction = sr_v3((float)-dir_light_to.x, (float)-dir_light_to.y, (float)-dir_light_to.z);
+    lights[1].diffuse = sr_v3(0.3f, 0.35f, 0.4f);
+    lights[1].specular = sr_v3(0.4f, 0.4f, 0.4f);
+    memset(sc, 0, sizeof *sc);
+    sc->projection = sr_mat4_perspective(FOVY, (float)W / (float)H, ZNEAR, ZFAR);
+    sc->global_ambient = sr_v3(0.2f, 0.2f, 0.2f);
+    sc->lights = lights;
+    sc->light_count = 2;
+    sc->local_viewer = true;
+}
+
+/* GL 2.1 lighting with Blinn-Phong, local viewer, written out in double. */
+static v3d gl_light(const sr_material *m, const sr_scene *sc, v3d P, v3d N)
+{
+    v3d c = d3(m->emission.x + m->ambient.x * sc->global_ambient.x, m->emission.y + m->ambient.y * sc->global_ambient.y,
+               m->emission.z + m->ambient.z * sc->global_ambient.z);
+    v3d V = unit(scl(P, -1.0));
+    for (int i = 0; i < sc->light_count; i++) {
+        const sr_light *l = &sc->lights[i];
+        v3d L = l->kind == SR_LIGHT_DIRECTIONAL ? dir_light_to : unit(sub(point_light, P));
+        double ndl = dot(N, L);
+        double dif = ndl > 0.0 ? ndl : 0.0, spec = 0.0;
+        if (ndl > 0.0) {
+            double ndh = dot(N, unit(add(L, V)));
+            spec = ndh > 0.0 ? pow(ndh, (double)m->shininess) : 0.0;
+        }
+        c.x += m->ambient.x * l->ambient.x + m->diffuse.x * l->diffuse.x * dif + m->specular.x * l->specular.x * spec;
+        c.y += m->ambient.y * l->ambient.y + m->diffuse.y * l->diffuse.y * dif + m->specular.y * l->specular.y * spec;
+        c.z += m->ambient.z * l->ambient.z + m->diffuse.z * l->diffuse.z * dif + m->specular.z * l->specular.z * spec;
+    }
+    return c;
+}
+
+static double clamp01(double x) { return x < 0.0 ? 0.0 : x > 1.0 ? 1.0 : x; }
+
+/* Nearest ray-sphere hit parameter (ray from the eye), or -1. */
+static double ray_sphere(v3d d, v3d c, double r)
+{
+    double a = dot(d, d), b = -2.0 * dot(d, c), cc = dot(c, c) - r * r;
+    double disc = b * b - 4.0 * a * cc;
+    if (disc < 0.0) return -1.0;
+    return (-b - sqrt(disc)) / (2.0 * a);
+}
+
+static sr_framebuffer *fb_new(sr_context *ctx)
+{
+    sr_framebuffer *fb = ts_fb(ctx, W, H);
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    return fb;
+}
+
+/* Every pixel of a lit sphere: covered exactly where the ray hits, colour
+ * and depth equal to the formula at the analytic point. */
+static void sphere_matches_formula(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = fb_new(ctx);
+    sr_scene sc;
+    sr_light lights[2];
+    test_scene(&sc, lights);
+    sr_material m = test_material();
+    /* the sphere is placed by the model matrix: scale then translate */
+    sr_mat4 model = sr_mat4_mul(sr_mat4_translate(sr_v3((float)sphere_c.x, (float)sphere_c.y, (float)sphere_c.z)),
+                                sr_mat4_scale(sr_v3(1.2f, 1.2f, 1.2f)));
+    sr_draw_desc d = {.model = model, .material = &m};
+    sr_shape shape = {.kind = SR_SHAPE_SPHERE, .radius = 1.0f};
+    sr_reference_stats st;
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &shape, &st), SR_OK);
+    int covered = 0, checked = 0;
+    double worst = 0.0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            v3d dir = pixel_ray(x, y);
+            double t = ray_sphere(dir, sphere_c, sphere_r);
+            size_t i = (size_t)y * W + (size_t)x;
+            bool hit = t > 0.0;
+            /* rays within 1e-6 of grazing may go either way */
+            if (!hit) {
+                double tt = ray_sphere(dir, sphere_c, sphere_r * (1.0 + 1e-6));
+                if (tt > 0.0) continue;
+                assert_true(fb->depth[i] == 0.0f);
+                continue;
+            }
+            covered++;
+            assert_true(fb->depth[i] > 0.0f);
+            v3d P = scl(dir, t), N = unit(sub(P, sphere_c));
+            ts_assert_near(fb->depth[i], reversed_depth(P), 1e-6);
+            v3d c = gl_light(&m, &sc, P, N);
+            double e = fmax(fabs(fb->color[i * 3 + 0] - clamp01(c.x)),
+                            fmax(fabs(fb->color[i * 3 + 1] - clamp01(c.y)), fabs(fb->color[i * 3 + 2] - clamp01(c.z))));
+            if (e > worst) worst = e;
+            assert_true(e < 2e-4);
+            assert_int_equal(ts_px(fb, x, y)[0], sr_unorm8((float)clamp01(c.x)) + 0 * checked);
+            checked++;
+        }
+    assert_true(covered > 300);
+    assert_int_equal((int)st.passed, covered);
+    assert_int_equal((int)st.rays, W * H);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* The brightest reference pixel sits where the half vector of the point
+ * light is the normal: a highlight exists and is where theory puts it. */
+static void sphere_highlight_position(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = fb_new(ctx);
+    sr_scene sc;
+    sr_light lights[2];
+    test_scene(&sc, lights);
+    sc.light_count = 1;
+    sr_material m = test_material();
+    sr_draw_desc d = {.model = sr_mat4_translate(sr_v3((float)sphere_c.x, (float)sphere_c.y, (float)sphere_c.z)),
+                      .material = &m};
+    sr_shape shape = {.kind = SR_SHAPE_SPHERE, .radius = (float)sphere_r};
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &shape, NULL), SR_OK);
+    int bx = 0, by = 0;
+    float best = -1.0f;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            float g = fb->color[((size_t)y * W + (size_t)x) * 3 + 1];
+            if (g > best) best = g, bx = x, by = y;
+        }
+    /* search the pixel whose analytic normal best matches the half vector */
+    double best_cos = -2.0;
+    int ex = -1, ey = -1;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            v3d dir = pixel_ray(x, y);
+            double t = ray_sphere(dir, sphere_c, sphere_r);
+            if (t <= 0.0) continue;
+            v3d P = scl(dir, t), N = unit(sub(P, sphere_c));
+            v3d Hh = unit(add(unit(sub(point_light, P)), unit(scl(P, -1.0))));
+            if (dot(N, Hh) > best_cos) best_cos = dot(N, Hh), ex = x, ey = y;
+        }
+    assert_true(abs(bx - ex) <= 1 && abs(by - ey) <= 1);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* Torus depth against sphere tracing its signed distance field (an
+ * independent method: no polynomial at all). */
+static double torus_sdf(v3d p, double R, double r)
+{
+    double q = sqrt(p.x * p.x + p.z * p.z) - R;
+    return sqrt(q * q + p.y * p.y) - r;
+}
+
+static void torus_depth_matches_sphere_tracing(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = fb_new(ctx);
+    sr_scene sc;
+    sr_light lights[2];
+    test_scene(&sc, lights);
+    sr_material m = test_material();
+    /* tilted towards the camera so the hole and both tube sides show */
+    float tilt = 0.9f;
+    v3d c = {0.0, 0.0, -5.0};
+    double R = 1.3, r = 0.45;
+    sr_draw_desc d = {.model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.0f, 0.0f, -5.0f)), sr_mat4_rotate_x(tilt)),
+                      .material = &m};
+    sr_shape shape = {.kind = SR_SHAPE_TORUS, .radius = (float)R, .minor_radius = (float)r};
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &shape, NULL), SR_OK);
+    double ct = cos(-(double)tilt), stt = sin(-(double)tilt);
+    int covered = 0, holes = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            v3d dir = unit(pixel_ray(x, y));
+            /* sphere trace in object space: undo the translation and tilt */
+            double t = 0.0, dist = 1.0;
+            bool hit = false;
+            double min_dist = 1e9;
+            for (int it = 0; it < 2000 && t < 15.0; it++) {
+                v3d p = sub(scl(dir, t), c);
+                v3d q = d3(p.x, ct * p.y - stt * p.z, stt * p.y + ct * p.z);
+                dist = torus_sdf(q, R, r);
+                if (dist < min_dist) min_dist = dist;
+                if (dist < 1e-10) {
+                    hit = true;
+                    break;
+                }
+                t += dist;
+            }
+            size_t i = (size_t)y * W + (size_t)x;
+            if (!hit) {
+                if (min_dist < 1e-4) continue; /* grazing: either answer */
+                assert_true(fb->depth[i] == 0.0f);
+                holes++;
+                continue;
+            }
+            covered++;
+            assert_true(fb->depth[i] > 0.0f);
+            ts_assert_near(fb->depth[i], reversed_depth(scl(dir, t)), 2e-6);
+        }
+    assert_true(covered > 200);
+    assert_true(holes > 200);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* A plane seen from above at an angle, lit by a directional light only:
+ * diffuse is the same everywhere; the covered region is the rectangle. */
+static void plane_and_cylinder(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = fb_new(ctx);
+    sr_scene sc;
+    sr_light lights[2];
+    test_scene(&sc, lights);
+    lights[1].specular = sr_v3(0, 0, 0);
+    sc.lights = &lights[1];
+    sc.light_count = 1;
+    sr_material m = test_material();
+    m.specular = sr_v3(0, 0, 0);
+    /* the plane's +z normal rotated to face +y-ish, i.e. a floor tilted to the camera */
+    sr_mat4 model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.0f, -1.0f, -5.0f)), sr_mat4_rotate_x(-1.0f));
+    sr_draw_desc d = {.model = model, .material = &m};
+    sr_shape plane = {.kind = SR_SHAPE_PLANE, .sx = 3.0f, .sy = 3.0f};
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &plane, NULL), SR_OK);
+    v3d N = d3(0.0, sin(1.0), cos(1.0)); /* R_x(-1) (0,0,1) */
+    double ndl = dot(N, dir_light_to);
+    v3d expect = d3(m.emission.x + m.ambient.x * 0.2 + m.diffuse.x * 0.3 * ndl,
+                    m.emission.y + m.ambient.y * 0.2 + m.diffuse.y * 0.35 * ndl,
+                    m.emission.z + m.ambient.z * 0.2 + m.diffuse.z * 0.4 * ndl);
+    int covered = 0;
+    for (int i = 0; i < W * H; i++) {
+        if (fb->depth[i] == 0.0f) continue;
+        covered++;
+        ts_assert_near(fb->color[i * 3 + 0], expect.x, 1e-5);
+        ts_assert_near(fb->color[i * 3 + 2], expect.z, 1e-5);
+    }
+    assert_true(covered > 100 && covered < W * H / 2);
+    /* culling: seen from behind (rotated the other way) the plane is a
+     * back face and disappears; with cull none it shows */
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    d.model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.0f, 1.0f, -5.0f)), sr_mat4_rotate_x(2.0f));
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &plane, NULL), SR_OK);
+    assert_int_equal(ts_count_not(fb, 0, 0, 0), 0);
+    d.cull = SR_CULL_NONE;
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &plane, NULL), SR_OK);
+    assert_true(ts_count_not(fb, 0, 0, 0) > 100);
+
+    /* an open cylinder seen along its axis: with back faces culled only the
+     * near outer wall... none at all (the inside is back-facing) */
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    sr_shape cyl = {.kind = SR_SHAPE_CYLINDER, .radius = 0.8f, .height = 2.0f};
+    d.cull = SR_CULL_BACK;
+    d.model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.0f, 0.0f, -6.0f)), sr_mat4_rotate_x(SR_PI / 2.0f));
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &cyl, NULL), SR_OK);
+    /* the outer wall is seen only from outside; from the axis under
+     * perspective the viewer sees the inner wall: back faces, culled */
+    int outer = ts_count_not(fb, 0, 0, 0);
+    d.cull = SR_CULL_FRONT;
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &cyl, NULL), SR_OK);
+    int inner = ts_count_not(fb, 0, 0, 0);
+    assert_int_equal(outer, 0);
+    assert_true(inner > 100);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+/* The depth test against what is already there: a second, nearer sphere
+ * wins where it covers; a farther one is hidden. */
+static void depth_test_between_shapes(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = fb_new(ctx);
+    sr_scene sc;
+    sr_light lights[2];
+    test_scene(&sc, lights);
+    sr_material m = test_material();
+    sr_shape s = {.kind = SR_SHAPE_SPHERE, .radius = 1.0f};
+    sr_draw_desc d = {.model = sr_mat4_translate(sr_v3(0.0f, 0.0f, -4.0f)), .material = &m};
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &s, NULL), SR_OK);
+    float centre = fb->depth[(H / 2) * W + W / 2];
+    sr_reference_stats st;
+    d.model = sr_mat4_translate(sr_v3(0.0f, 0.0f, -6.0f));
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &s, &st), SR_OK);
+    assert_true(st.hits > 0);
+    assert_int_equal((int)st.passed, 0); /* entirely behind the first */
+    d.model = sr_mat4_translate(sr_v3(0.0f, 0.0f, -2.5f));
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &s, &st), SR_OK);
+    assert_true(fb->depth[(H / 2) * W + W / 2] > centre);
+    assert_int_equal((int)st.passed, (int)st.hits);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+static void errors(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = fb_new(ctx);
+    sr_scene sc;
+    sr_light lights[2];
+    test_scene(&sc, lights);
+    sr_draw_desc d = {.model = sr_mat4_translate(sr_v3(0.0f, 0.0f, -4.0f))};
+    sr_shape s = {.kind = SR_SHAPE_SPHERE, .radius = 1.0f};
+    assert_int_equal(sr_reference_draw(NULL, fb, &sc, &d, &s, NULL), SR_ERR_NULL);
+    assert_int_equal(sr_reference_draw(ctx, NULL, &sc, &d, &s, NULL), SR_ERR_NULL);
+    assert_int_equal(sr_reference_draw(ctx, fb, NULL, &d, &s, NULL), SR_ERR_NULL);
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, NULL, &s, NULL), SR_ERR_NULL);
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, NULL, NULL), SR_ERR_NULL);
+    sr_shape bad = s;
+    bad.kind = SR_SHAPE_COUNT;
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &bad, NULL), SR_ERR_INVALID);
+    bad = s;
+    bad.radius = NAN;
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &bad, NULL), SR_ERR_RANGE);
+    bad = (sr_shape){.kind = SR_SHAPE_TORUS, .radius = 1.0f, .minor_radius = 1.0f};
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &bad, NULL), SR_ERR_RANGE);
+    bad = (sr_shape){.kind = SR_SHAPE_CYLINDER, .radius = 1.0f};
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &bad, NULL), SR_ERR_RANGE);
+    /* the draw's own validation applies */
+    sr_draw_desc dbad = d;
+    dbad.model.m[0] = NAN;
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &dbad, &s, NULL), SR_ERR_NONFINITE);
+    /* a singular model matrix */
+    dbad = d;
+    dbad.model = sr_mat4_scale(sr_v3(1.0f, 0.0f, 1.0f));
+    assert_int_equal(sr_reference_draw(ctx, fb, &sc, &dbad, &s, NULL), SR_ERR_INVALID);
+    /* out of memory: nothing written */
+    ts_alloc a = {0};
+    sr_context *fctx = NULL;
+    assert_int_equal(sr_context_create(&(sr_context_desc){.alloc = ts_failing_alloc, .alloc_user = &a}, &fctx), SR_OK);
+    sr_framebuffer *ffb = fb_new(fctx);
+    a.fail_at = a.calls + 1;
+    assert_int_equal(sr_reference_draw(fctx, ffb, &sc, &d, &s, NULL), SR_ERR_NOMEM);
+    assert_int_equal(ts_count_not(ffb, 0, 0, 0), 0);
+    assert_int_equal(sr_reference_draw(ctx, ffb, &sc, &d, &s, NULL), SR_ERR_INVALID); /* other context */
+    sr_framebuffer_destroy(ffb);
+    sr_context_destroy(fctx);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(sphere_matches_formula),
+        cmocka_unit_test(sphere_highlight_position),
+        cmocka_unit_test(torus_depth_matches_sphere_tracing),
+        cmocka_unit_test(plane_and_cylinder),
+        cmocka_unit_test(depth_test_between_shapes),
+        cmocka_unit_test(errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
