@@ -1,0 +1,495 @@
+/* obj.c: the Wavefront OBJ loader.
+ *
+ * In: OBJ text (from a file or memory). Out: a new mesh with every face kept
+ * as a polygon and fan-triangulated, one vertex per distinct (v, vt, vn)
+ * corner, and normals computed (mesh_normals.c) when the file has none.
+ *
+ * The subset (docs/meshes.md): v x y z [w] | v x y z r g b, vt u [v [w]],
+ * vn x y z, f with corners a | a/t | a//n | a/t/n (negative = relative to the
+ * last defined), comments, blank lines, CRLF. o, g, s, usemtl, mtllib, l, p
+ * and unknown statements are skipped and counted as warnings. Numbers are
+ * parsed here (not strtod), so the result never depends on the C locale.
+ *
+ * One pass reads statements into growable arrays (indices are resolved as
+ * they are read, since OBJ refers only backwards); a second builds the mesh.
+ * Every error names file:line:column; nothing half-built is returned. */
+#include <errno.h>
+#include <float.h>
+#include <stdio.h>
+#include <string.h>
+#include "mesh_internal.h"
+
+#define OBJ_MAX_LINE 65536                 /* bytes, terminator excluded */
+#define OBJ_MAX_FILE ((size_t)1 << 30)     /* 1 GiB */
+#define NO_INDEX UINT32_MAX
+
+typedef struct obj_corner { uint32_t v, t, n; } obj_corner;
+
+typedef struct obj_parser {
+    sr_context *ctx;
+    const char *name;
+    int line;                 /* 1-based number of the current line */
+    const char *line_start;
+    /* statements read so far */
+    sr_vec3 *v; sr_vec4 *vc; int nv, cap_v, cap_vc;
+    sr_vec2 *vt; int nvt, cap_vt;
+    sr_vec3 *vn; int nvn, cap_vn;
+    obj_corner *corners; int ncorners, cap_corners;
+    uint32_t *face_sizes; int nfaces, cap_faces;
+    long long triangles;
+    bool has_colors;
+    int warnings, first_warning_line;
+} obj_parser;
+
+static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+static bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/* "name:line:column: message"; column is 1-based, at `at`. */
+static sr_result obj_error(obj_parser *p, sr_result code, const char *at, const char *what)
+{
+    long col = at ? (long)(at - p->line_start) + 1 : 1;
+    return sr__error(p->ctx, code, "%s:%d:%ld: %s", p->name, p->line, col, what);
+}
+
+static void warn(obj_parser *p)
+{
+    if (!p->warnings++) p->first_warning_line = p->line;
+}
+
+/* Grows *array (elem bytes each) to hold need elements. */
+static sr_result grow(obj_parser *p, void **array, int *cap, int need, size_t elem)
+{
+    if (need <= *cap) return SR_OK;
+    long long c = *cap < 64 ? 64 : *cap;
+    while (c < need) c *= 2;
+    size_t bytes;
+    if (!sr__mul_size((size_t)c, elem, &bytes)) return SR_ERR_NOMEM;
+    void *q = sr__realloc(p->ctx, *array, bytes);
+    if (!q) return SR_ERR_NOMEM;
+    *array = q;
+    *cap = (int)c;
+    return SR_OK;
+}
+
+/* Parses a decimal number [+-]digits[.digits][(e|E)[+-]digits] (at least one
+ * mantissa digit) ending at whitespace, '#' or end. Up to 19 significant
+ * digits are kept in an integer and scaled once by an exact power of ten when
+ * the exponent is small (then the double is correctly rounded and so is the
+ * float to within double rounding); larger exponents scale in steps. */
+static bool parse_float(const char **s, const char *end, float *out)
+{
+    static const double p10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const char *c = *s;
+    bool neg = false, any = false;
+    if (c < end && (*c == '+' || *c == '-')) neg = *c++ == '-';
+    uint64_t mant = 0;
+    int digits = 0;
+    long exp10 = 0;
+    for (; c < end && is_digit(*c); c++) {
+        any = true;
+        if (digits < 19) {
+            mant = mant * 10 + (uint64_t)(*c - '0');
+            if (mant) digits++;
+        } else {
+            exp10++;
+        }
+    }
+    if (c < end && *c == '.') {
+        for (c++; c < end && is_digit(*c); c++) {
+            any = true;
+            if (digits < 19) {
+                mant = mant * 10 + (uint64_t)(*c - '0');
+                if (mant) digits++;
+                exp10--;
+            }
+        }
+    }
+    if (!any) return false;
+    if (c < end && (*c == 'e' || *c == 'E')) {
+        c++;
+        bool eneg = false;
+        long e = 0;
+        if (c < end && (*c == '+' || *c == '-')) eneg = *c++ == '-';
+        if (!(c < end && is_digit(*c))) return false;
+        for (; c < end && is_digit(*c); c++)
+            if (e < 100000) e = e * 10 + (*c - '0');
+        exp10 += eneg ? -e : e;
+    }
+    if (c < end && !is_space(*c) && *c != '#') return false;
+    double v = (double)mant;
+    if (mant == 0 || exp10 < -400) {
+        v = 0.0;
+    } else if (exp10 > 400) {
+        return false;
+    } else {
+        long e = exp10;
+        while (e > 22) { v *= 1e22; e -= 22; }
+        while (e < -22) { v /= 1e22; e += 22; }
+        v = e >= 0 ? v * p10[e] : v / p10[-e];
+    }
+    if (!(v <= (double)FLT_MAX)) return false; /* float conversion would be UB */
+    float f = (float)v;
+    *out = neg ? -f : f;
+    *s = c;
+    return true;
+}
+
+static const char *skip_space(const char *c, const char *end)
+{
+    while (c < end && is_space(*c)) c++;
+    return c;
+}
+
+/* True at the end of the statement: end of line or a comment. */
+static bool at_end(const char *c, const char *end) { return c >= end || *c == '#'; }
+
+/* Reads up to max numbers; *count gets how many. */
+static sr_result parse_numbers(obj_parser *p, const char **c, const char *end, float *vals, int max, int *count)
+{
+    *count = 0;
+    for (;;) {
+        *c = skip_space(*c, end);
+        if (at_end(*c, end)) return SR_OK;
+        if (*count == max) return obj_error(p, SR_ERR_PARSE, *c, "unexpected text after the numbers");
+        const char *start = *c;
+        if (!parse_float(c, end, &vals[*count]))
+            return obj_error(p, SR_ERR_PARSE, start, "expected a finite number in float range");
+        (*count)++;
+    }
+}
+
+static sr_result statement_v(obj_parser *p, const char *c, const char *end)
+{
+    float x[7];
+    int n;
+    sr_result r = parse_numbers(p, &c, end, x, 7, &n);
+    if (r) return r;
+    if (n != 3 && n != 4 && n != 6)
+        return obj_error(p, SR_ERR_PARSE, c, n < 3 ? "truncated v: expected x y z" : "v takes x y z [w] or x y z r g b");
+    if (p->nv >= SR_MESH_MAX_VERTICES) return obj_error(p, SR_ERR_SIZE, c, "more than 2^26 vertices");
+    if (grow(p, (void **)&p->v, &p->cap_v, p->nv + 1, sizeof *p->v)) return SR_ERR_NOMEM;
+    if (grow(p, (void **)&p->vc, &p->cap_vc, p->nv + 1, sizeof *p->vc)) return SR_ERR_NOMEM;
+    p->v[p->nv] = sr_v3(x[0], x[1], x[2]); /* w is for rational curves: ignored */
+    p->vc[p->nv] = n == 6 ? sr_v4(x[3], x[4], x[5], 1.0f) : sr_v4(1.0f, 1.0f, 1.0f, 1.0f);
+    if (n == 6) p->has_colors = true;
+    p->nv++;
+    return SR_OK;
+}
+
+static sr_result statement_vt(obj_parser *p, const char *c, const char *end)
+{
+    float x[3];
+    int n;
+    sr_result r = parse_numbers(p, &c, end, x, 3, &n);
+    if (r) return r;
+    if (n < 1) return obj_error(p, SR_ERR_PARSE, c, "truncated vt: expected u [v [w]]");
+    if (p->nvt >= SR_MESH_MAX_VERTICES) return obj_error(p, SR_ERR_SIZE, c, "more than 2^26 texture coordinates");
+    if (grow(p, (void **)&p->vt, &p->cap_vt, p->nvt + 1, sizeof *p->vt)) return SR_ERR_NOMEM;
+    p->vt[p->nvt++] = sr_v2(x[0], n > 1 ? x[1] : 0.0f);
+    return SR_OK;
+}
+
+static sr_result statement_vn(obj_parser *p, const char *c, const char *end)
+{
+    float x[3];
+    int n;
+    sr_result r = parse_numbers(p, &c, end, x, 3, &n);
+    if (r) return r;
+    if (n != 3) return obj_error(p, SR_ERR_PARSE, c, "truncated vn: expected x y z");
+    if (p->nvn >= SR_MESH_MAX_VERTICES) return obj_error(p, SR_ERR_SIZE, c, "more than 2^26 normals");
+    if (grow(p, (void **)&p->vn, &p->cap_vn, p->nvn + 1, sizeof *p->vn)) return SR_ERR_NOMEM;
+    sr_vec3 v = sr_v3(x[0], x[1], x[2]);
+    if (!sr_vec3_try_normalize(&v)) {
+        warn(p); /* a zero normal: replaced by +z rather than NaN */
+        v = sr_v3(0.0f, 0.0f, 1.0f);
+    }
+    p->vn[p->nvn++] = v;
+    return SR_OK;
+}
+
+/* One index of a corner: a non-zero integer, resolved against `count`
+ * elements defined so far (negative: relative to the last). */
+static sr_result parse_index(obj_parser *p, const char **c, const char *end, int count, const char *what,
+                             uint32_t *out)
+{
+    const char *start = *c, *s = *c;
+    bool neg = false;
+    if (s < end && (*s == '+' || *s == '-')) neg = *s++ == '-';
+    if (!(s < end && is_digit(*s))) return obj_error(p, SR_ERR_PARSE, start, "expected an index");
+    long long v = 0;
+    for (; s < end && is_digit(*s); s++)
+        if (v <= INT32_MAX) v = v * 10 + (*s - '0');
+    if (s < end && !is_space(*s) && *s != '/' && *s != '#')
+        return obj_error(p, SR_ERR_PARSE, s, "unexpected character in a face corner");
+    char msg[160];
+    if (v == 0) {
+        snprintf(msg, sizeof msg, "%s index 0 is invalid (OBJ indices start at 1)", what);
+        return obj_error(p, SR_ERR_PARSE, start, msg);
+    }
+    long long resolved = neg ? count - v : v - 1;
+    if (v > INT32_MAX || resolved < 0 || resolved >= count) {
+        snprintf(msg, sizeof msg, "%s index %s%lld out of range (%d defined so far)", what, neg ? "-" : "",
+                 v > INT32_MAX ? (long long)INT32_MAX : v, count);
+        return obj_error(p, SR_ERR_PARSE, start, msg);
+    }
+    *out = (uint32_t)resolved;
+    *c = s;
+    return SR_OK;
+}
+
+static sr_result statement_f(obj_parser *p, const char *c, const char *end)
+{
+    int first = p->ncorners;
+    for (;;) {
+        c = skip_space(c, end);
+        if (at_end(c, end)) break;
+        obj_corner k = {NO_INDEX, NO_INDEX, NO_INDEX};
+        sr_result r = parse_index(p, &c, end, p->nv, "vertex", &k.v);
+        if (!r && c < end && *c == '/') {
+            c++;
+            if (c < end && *c != '/') r = parse_index(p, &c, end, p->nvt, "texture", &k.t);
+            if (!r && c < end && *c == '/') {
+                c++;
+                r = parse_index(p, &c, end, p->nvn, "normal", &k.n);
+            }
+        }
+        if (r) {
+            p->ncorners = first;
+            return r;
+        }
+        if (p->ncorners >= SR_MESH_MAX_POLYGON_INDICES) return obj_error(p, SR_ERR_SIZE, c, "too many face corners");
+        if (grow(p, (void **)&p->corners, &p->cap_corners, p->ncorners + 1, sizeof *p->corners)) return SR_ERR_NOMEM;
+        p->corners[p->ncorners++] = k;
+    }
+    int n = p->ncorners - first;
+    if (n < 3) {
+        p->ncorners = first;
+        char msg[96];
+        snprintf(msg, sizeof msg, "truncated face: %d corner%s, a face needs at least 3", n, n == 1 ? "" : "s");
+        return obj_error(p, SR_ERR_PARSE, c, msg);
+    }
+    if (p->nfaces >= SR_MESH_MAX_TRIANGLES || p->triangles + n - 2 > SR_MESH_MAX_TRIANGLES)
+        return obj_error(p, SR_ERR_SIZE, c, "more than 2^26 faces or triangles");
+    if (grow(p, (void **)&p->face_sizes, &p->cap_faces, p->nfaces + 1, sizeof *p->face_sizes)) return SR_ERR_NOMEM;
+    p->face_sizes[p->nfaces++] = (uint32_t)n;
+    p->triangles += n - 2;
+    return SR_OK;
+}
+
+/* Reads every statement of the text. */
+static sr_result parse_text(obj_parser *p, const char *text, size_t len)
+{
+    const char *c = text, *end_all = text + len;
+    p->line = 0;
+    while (c < end_all) {
+        p->line++;
+        p->line_start = c;
+        const char *nl = memchr(c, '\n', (size_t)(end_all - c));
+        const char *end = nl ? nl : end_all;
+        if (end - c > OBJ_MAX_LINE) return obj_error(p, SR_ERR_SIZE, c + OBJ_MAX_LINE, "line longer than 65536 bytes");
+        for (const char *b = c; b < end; b++) {
+            unsigned char u = (unsigned char)*b;
+            if (u == 0) return obj_error(p, SR_ERR_PARSE, b, "NUL byte: binary data, not OBJ text");
+            if (u < 0x20 && !is_space(*b)) {
+                char msg[64];
+                snprintf(msg, sizeof msg, "control character 0x%02x: binary data, not OBJ text", u);
+                return obj_error(p, SR_ERR_PARSE, b, msg);
+            }
+        }
+        const char *s = skip_space(c, end);
+        const char *kw = s;
+        while (s < end && !is_space(*s) && *s != '#') s++;
+        size_t kwlen = (size_t)(s - kw);
+        sr_result r = SR_OK;
+        if (kwlen == 0) {
+            /* blank line or comment */
+        } else if (kwlen == 1 && kw[0] == 'v') {
+            r = statement_v(p, s, end);
+        } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 't') {
+            r = statement_vt(p, s, end);
+        } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 'n') {
+            r = statement_vn(p, s, end);
+        } else if (kwlen == 1 && kw[0] == 'f') {
+            r = statement_f(p, s, end);
+        } else {
+            warn(p); /* o, g, s, usemtl, mtllib, l, p, curves, unknown: skipped */
+        }
+        if (r == SR_ERR_NOMEM) return sr__error(p->ctx, r, "%s:%d: out of memory", p->name, p->line);
+        if (r) return r;
+        c = nl ? nl + 1 : end_all;
+    }
+    if (p->nfaces == 0) {
+        p->line_start = c;
+        if (p->line == 0) p->line = 1;
+        return obj_error(p, SR_ERR_PARSE, NULL, len == 0 ? "empty file: no faces" : "no faces in the file");
+    }
+    return SR_OK;
+}
+
+/* Builds the mesh from the parsed statements. */
+static sr_result build_mesh(obj_parser *p, const sr_obj_desc *desc, sr_mesh **out, sr_obj_info *info)
+{
+    sr_context *ctx = p->ctx;
+    int with_t = 0, with_n = 0;
+    for (int i = 0; i < p->ncorners; i++) {
+        with_t += p->corners[i].t != NO_INDEX;
+        with_n += p->corners[i].n != NO_INDEX;
+    }
+    bool use_uv = with_t > 0, use_n = with_n == p->ncorners && !desc->recompute_normals;
+    if (with_t > 0 && with_t < p->ncorners) warn(p); /* mixed: missing uvs become (0,0) */
+    if (with_n > 0 && with_n < p->ncorners) warn(p); /* mixed: all normals are computed */
+    /* Deduplicate corners: key (v, t or none, n or none). */
+    uint32_t *corner_vertex = sr__calloc(ctx, (size_t)p->ncorners, sizeof *corner_vertex);
+    uint32_t *first_corner = sr__calloc(ctx, (size_t)p->ncorners, sizeof *first_corner);
+    sr__keymap map = {0};
+    sr_mesh *m = NULL;
+    sr_result r = corner_vertex && first_corner ? SR_OK : SR_ERR_NOMEM;
+    if (!r) r = sr__keymap_init(&map, ctx, (size_t)p->nv);
+    uint32_t unique = 0;
+    for (int i = 0; i < p->ncorners && !r; i++) {
+        obj_corner k = p->corners[i];
+        uint32_t key[4] = {k.v, use_uv ? k.t : NO_INDEX, use_n ? k.n : NO_INDEX, 0};
+        bool inserted;
+        r = sr__keymap_get_or_insert(&map, key, unique, &corner_vertex[i], &inserted);
+        if (!r && inserted) first_corner[unique++] = (uint32_t)i;
+    }
+    sr__keymap_free(&map);
+    if (!r && unique > (uint32_t)SR_MESH_MAX_VERTICES) r = SR_ERR_SIZE;
+    if (!r) r = sr_mesh_create(ctx, &m);
+    if (!r) r = sr_mesh_reserve(m, (int)unique, (int)p->triangles, p->nfaces, p->ncorners);
+    if (!r) r = sr_mesh_enable(m, (use_n ? SR_MESH_NORMALS : 0u) | (use_uv ? SR_MESH_UVS : 0u) |
+                                      (p->has_colors ? SR_MESH_COLORS : 0u));
+    if (!r) {
+        for (uint32_t u = 0; u < unique; u++) {
+            obj_corner k = p->corners[first_corner[u]];
+            sr_vertex v = {.position = p->v[k.v], .color = p->vc[k.v]};
+            if (use_uv) v.uv = k.t != NO_INDEX ? p->vt[k.t] : sr_v2(0.0f, 0.0f);
+            if (use_n) v.normal = p->vn[k.n];
+            sr__mesh_push_vertex(m, &v);
+        }
+        const uint32_t *idx = corner_vertex;
+        for (int f = 0; f < p->nfaces; f++) {
+            sr__mesh_push_polygon_fan(m, idx, (int)p->face_sizes[f]);
+            idx += p->face_sizes[f];
+        }
+    }
+    sr__free(ctx, corner_vertex);
+    sr__free(ctx, first_corner);
+    if (!r && !use_n) r = sr_mesh_compute_normals(m, &desc->normals);
+    if (!r && use_uv && !desc->no_tangents) r = sr_mesh_compute_tangents(m);
+    if (r) {
+        sr_mesh_destroy(m);
+        if (r == SR_ERR_NOMEM) return sr__error(ctx, r, "%s: out of memory building the mesh", p->name);
+        if (r == SR_ERR_SIZE) return sr__error(ctx, r, "%s: too many vertices", p->name);
+        return r;
+    }
+    if (info) {
+        info->vertices = (int)unique;
+        info->normals_computed = !use_n;
+    }
+    *out = m;
+    return SR_OK;
+}
+
+static void parser_free(obj_parser *p)
+{
+    sr__free(p->ctx, p->v);
+    sr__free(p->ctx, p->vc);
+    sr__free(p->ctx, p->vt);
+    sr__free(p->ctx, p->vn);
+    sr__free(p->ctx, p->corners);
+    sr__free(p->ctx, p->face_sizes);
+}
+
+sr_result sr_mesh_parse_obj(sr_context *ctx, const char *text, size_t len, const char *name, const sr_obj_desc *desc,
+                            sr_mesh **out, sr_obj_info *info)
+{
+    if (!out) return sr__error(ctx, SR_ERR_NULL, "sr_mesh_parse_obj: out is NULL");
+    *out = NULL;
+    if (info) memset(info, 0, sizeof *info);
+    if (!ctx) return SR_ERR_NULL;
+    if (!text && len > 0) return sr__error(ctx, SR_ERR_NULL, "sr_mesh_parse_obj: text is NULL");
+    sr_obj_desc d = desc ? *desc : (sr_obj_desc){0};
+    if (!(d.normals.crease_angle_deg >= 0.0f && d.normals.crease_angle_deg <= 180.0f))
+        return sr__error(ctx, SR_ERR_RANGE, "sr_mesh_parse_obj: crease angle %g outside [0, 180]",
+                         (double)d.normals.crease_angle_deg);
+    if ((int)d.normals.weighting < 0 || d.normals.weighting >= SR_NORMALS_WEIGHTING_COUNT)
+        return sr__error(ctx, SR_ERR_INVALID, "sr_mesh_parse_obj: unknown normal weighting %d",
+                         (int)d.normals.weighting);
+    if (len > OBJ_MAX_FILE) return sr__error(ctx, SR_ERR_SIZE, "%s: larger than 1 GiB", name ? name : "<memory>");
+    obj_parser p = {.ctx = ctx, .name = name ? name : "<memory>"};
+    sr_result r = parse_text(&p, text ? text : "", len);
+    if (!r) r = build_mesh(&p, &d, out, info);
+    if (info) {
+        info->positions = p.nv;
+        info->texcoords = p.nvt;
+        info->normals = p.nvn;
+        info->faces = p.nfaces;
+        info->triangles = (int)p.triangles;
+        info->warnings = p.warnings;
+        info->first_warning_line = p.first_warning_line;
+        info->has_colors = p.has_colors;
+    }
+    parser_free(&p);
+    return r;
+}
+
+/* Reads the whole file through the context allocator. */
+static sr_result read_file(sr_context *ctx, const char *path, char **out, size_t *out_len)
+{
+    *out = NULL;
+    *out_len = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) return sr__error(ctx, SR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    size_t cap = 0, len = 0;
+    char *buf = NULL;
+    sr_result r = SR_OK;
+    for (;;) {
+        if (len == cap) {
+            if (cap >= OBJ_MAX_FILE) {
+                r = sr__error(ctx, SR_ERR_SIZE, "%s: larger than 1 GiB", path);
+                break;
+            }
+            size_t ncap = cap ? cap * 2 : 65536;
+            char *nb = sr__realloc(ctx, buf, ncap + 1);
+            if (!nb) {
+                r = sr__error(ctx, SR_ERR_NOMEM, "%s: out of memory reading the file", path);
+                break;
+            }
+            buf = nb;
+            cap = ncap;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0) {
+            if (ferror(f)) r = sr__error(ctx, SR_ERR_IO, "%s: read error: %s", path, strerror(errno));
+            break;
+        }
+    }
+    fclose(f);
+    if (r) {
+        sr__free(ctx, buf);
+        return r;
+    }
+    *out = buf;
+    *out_len = len;
+    return SR_OK;
+}
+
+sr_result sr_mesh_load_obj(sr_context *ctx, const char *path, const sr_obj_desc *desc, sr_mesh **out,
+                           sr_obj_info *info)
+{
+    if (!out) return sr__error(ctx, SR_ERR_NULL, "sr_mesh_load_obj: out is NULL");
+    *out = NULL;
+    if (info) memset(info, 0, sizeof *info);
+    if (!ctx) return SR_ERR_NULL;
+    if (!path) return sr__error(ctx, SR_ERR_NULL, "sr_mesh_load_obj: path is NULL");
+    char *text;
+    size_t len;
+    sr_result r = read_file(ctx, path, &text, &len);
+    if (r) return r;
+    r = sr_mesh_parse_obj(ctx, text, len, path, desc, out, info);
+    sr__free(ctx, text);
+    return r;
+}
