@@ -188,7 +188,7 @@ sr_result sr_mesh_icosphere(sr_context *ctx, float radius, int level, sr_mesh **
     }
     for (int l = 0; l < level && !r; l++) {
         for (int t = 0; t < tris && !r; t++) {
-            uint32_t a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2], ab, bc, ca;
+            uint32_t a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2], ab = 0, bc = 0, ca = 0;
             r = ico_midpoint(&edges, pos, &count, a, b, &ab);
             if (!r) r = ico_midpoint(&edges, pos, &count, b, c, &bc);
             if (!r) r = ico_midpoint(&edges, pos, &count, c, a, &ca);
