@@ -23,7 +23,7 @@
  * rounded float of the exact intersection. */
 static double plane_distance(sr_vec4 c, int plane, float gx, float gy)
 {
-    const double x = c.x, y = c.y, z = c.z, w = c.w;
+    const double x = (double)c.x, y = (double)c.y, z = (double)c.z, w = (double)c.w;
     switch (plane) {
     case 0: return w - (double)SR__W_EPSILON;  /* SR__CLIP_W */
     case 1: return w - z;                      /* near: z/w <= 1 */
