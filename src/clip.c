@@ -34,9 +34,15 @@ static const unsigned plane_bit[7] = {SR__CLIP_W, SR__CLIP_NEAR, SR__CLIP_FAR, S
 
 unsigned sr__clip_outcode(sr_vec4 c, float gx, float gy)
 {
+    /* the same distances as plane_distance; a NaN distance counts as out */
     unsigned code = 0;
-    for (int p = 0; p < 7; p++)
-        if (!(plane_distance(c, p, gx, gy) >= 0.0f)) code |= plane_bit[p];
+    code |= !(c.w - SR__W_EPSILON >= 0.0f) ? SR__CLIP_W : 0u;
+    code |= !(c.w - c.z >= 0.0f) ? SR__CLIP_NEAR : 0u;
+    code |= !(c.z >= 0.0f) ? SR__CLIP_FAR : 0u;
+    code |= !(c.x + gx * c.w >= 0.0f) ? SR__CLIP_LEFT : 0u;
+    code |= !(gx * c.w - c.x >= 0.0f) ? SR__CLIP_RIGHT : 0u;
+    code |= !(c.y + gy * c.w >= 0.0f) ? SR__CLIP_BOTTOM : 0u;
+    code |= !(gy * c.w - c.y >= 0.0f) ? SR__CLIP_TOP : 0u;
     return code;
 }
 

@@ -109,17 +109,24 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
 
     /* ---- vertex stage ---- */
     size_t vbytes;
-    if (!sr__mul_size((size_t)nv, sizeof(sr__vtx) + sizeof(sr_vec3) + 1, &vbytes))
+    if (!sr__mul_size((size_t)nv, sizeof(sr__vtx) + sizeof(sr_vec3) + 3, &vbytes))
         return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: vertex buffer size overflows");
     uint8_t *vmem = sr__scratch(ctx, SLOT_VERTS, vbytes);
     if (!vmem) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for %d vertices", nv);
     sr__vtx *verts = (sr__vtx *)vmem;
     sr_vec3 *eye = (sr_vec3 *)(vmem + (size_t)nv * sizeof(sr__vtx));
     uint8_t *valid = vmem + (size_t)nv * (sizeof(sr__vtx) + sizeof(sr_vec3));
+    uint8_t *code = valid + nv, *gcode = code + nv; /* outcodes: frustum, guard band */
     sr__counters vc;
     memset(&vc, 0, sizeof vc);
     uint64_t vertices_lit = 0;
     sr__vertex_run(s, 0, nv, verts, eye, valid, &vc, &vertices_lit);
+    const float gx = guard_band(fb->width), gy = guard_band(fb->height);
+    /* per vertex, not per triangle use: a vertex is shared by ~6 triangles */
+    for (int v = 0; v < nv; v++) {
+        code[v] = valid[v] ? (uint8_t)sr__clip_outcode(verts[v].clip, 1.0f, 1.0f) : 0;
+        gcode[v] = valid[v] ? (uint8_t)sr__clip_outcode(verts[v].clip, gx, gy) : 0;
+    }
 
     /* ---- per triangle: reject, clip, set up ---- */
     sr_stats st;
@@ -131,7 +138,6 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     size_t tri_cap = 0;
     sr__tri *tris = NULL;
     size_t ntris = 0;
-    const float gx = guard_band(fb->width), gy = guard_band(fb->height);
     const bool constant = s->constant_color;
     sr_vec3 draw_color = sr_v3(0, 0, 0);
     sr__counters fc;
@@ -151,14 +157,11 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
             continue;
         }
         const sr__vtx *tv[3] = {&verts[ia], &verts[ib], &verts[ic]};
-        unsigned oa = sr__clip_outcode(tv[0]->clip, 1.0f, 1.0f), ob = sr__clip_outcode(tv[1]->clip, 1.0f, 1.0f),
-                 oc = sr__clip_outcode(tv[2]->clip, 1.0f, 1.0f);
-        if (oa & ob & oc) {
+        if (code[ia] & code[ib] & code[ic]) {
             st.triangles_outside++;
             continue;
         }
-        unsigned ga = sr__clip_outcode(tv[0]->clip, gx, gy), gb = sr__clip_outcode(tv[1]->clip, gx, gy),
-                 gc = sr__clip_outcode(tv[2]->clip, gx, gy);
+        unsigned ga = gcode[ia], gb = gcode[ib], gc = gcode[ic];
         sr__vtx poly[SR__MAX_CLIP_VERTS];
         const sr__vtx *pv[SR__MAX_CLIP_VERTS];
         int np = 3;

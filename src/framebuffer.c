@@ -4,15 +4,7 @@
 #include <string.h>
 #include "internal.h"
 
-uint8_t sr_unorm8(float c)
-{
-    /* NaN and c <= 0 -> 0, c >= 1 (and +inf) -> 255; one rounding in the
-     * multiply, then roundf (exact, no add that could be fused). The D3D
-     * FLOAT -> UNORM rule; REFERENCE 5.2. */
-    if (!(c > 0.0f)) return 0;
-    if (c >= 1.0f) return 255;
-    return (uint8_t)roundf(c * 255.0f);
-}
+uint8_t sr_unorm8(float c) { return sr__unorm8(c); }
 
 sr_result sr_framebuffer_create(sr_context *ctx, const sr_framebuffer_desc *desc, sr_framebuffer **out)
 {
@@ -62,7 +54,7 @@ void sr_framebuffer_clear(sr_framebuffer *fb, sr_vec3 color)
     if (!fb) return;
     float r = sr__sat(color.x), g = sr__sat(color.y), b = sr__sat(color.z);
     size_t n = (size_t)fb->width * (size_t)fb->height;
-    uint8_t px[4] = {sr_unorm8(r), sr_unorm8(g), sr_unorm8(b), 255};
+    uint8_t px[4] = {sr__unorm8(r), sr__unorm8(g), sr__unorm8(b), 255};
     uint32_t word;
     memcpy(&word, px, 4);
     uint32_t *p32 = (uint32_t *)(void *)fb->rgba8;

@@ -54,8 +54,29 @@ static inline int sr__mul_size(size_t a, size_t b, size_t *out)
  * callers write `return sr__error(ctx, SR_ERR_X, "...", ...)`. */
 sr_result sr__error(sr_context *ctx, sr_result code, const char *fmt, ...) SR__PRINTF(3, 4);
 
-/* Float clamps that map NaN to lo (fmaxf returns the non-NaN operand). */
-static inline float sr__clampf(float x, float lo, float hi) { return fminf(fmaxf(x, lo), hi); }
-static inline float sr__sat(float x) { return fminf(fmaxf(x, 0.0f), 1.0f); }
+/* Clamps that map NaN to lo. Written as comparisons rather than
+ * fmaxf/fminf: without -ffinite-math-only GCC calls libm for those, and
+ * `x > lo ? x : lo` compiles to one maxss with the NaN-safe operand order. */
+static inline float sr__clampf(float x, float lo, float hi)
+{
+    x = x > lo ? x : lo;
+    return x < hi ? x : hi;
+}
+static inline float sr__sat(float x) { return sr__clampf(x, 0.0f, 1.0f); }
+
+/* The library's one float -> 8-bit rule (sr_unorm8 in render.h): NaN and
+ * c <= 0 -> 0, c >= 1 -> 255, otherwise round(c * 255), halves away from
+ * zero. With v = c * 255 (one float rounding), trunc(v + 0.5f) equals
+ * round(v) for every v >= 0.5: an add that rounds up to the next integer
+ * needs v's fraction below one half right under a power of two, which no
+ * v >= 1 has. Below 0.5 the add can round 0.49999997f up to 1 (REFERENCE
+ * 5.2), so that range is masked to 0. No branch, no libm call; test_image
+ * checks it against roundf around every rounding boundary. */
+static inline uint8_t sr__unorm8(float c)
+{
+    float v = sr__sat(c) * 255.0f;
+    int q = (int)(v + 0.5f) & -(int)(v >= 0.5f);
+    return (uint8_t)q;
+}
 
 #endif

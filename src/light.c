@@ -81,7 +81,8 @@ bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *s, sr__cou
     }
     if (l->cone) {
         c->spot_tests++;
-        float sd = fmaxf(-sr_vec3_dot(s->L, l->spot_dir), 0.0f);
+        float sd = -sr_vec3_dot(s->L, l->spot_dir);
+        sd = sd > 0.0f ? sd : 0.0f;
         if (!(sd >= l->cos_cutoff)) {
             s->spot = 0.0f;
             return false;

@@ -80,22 +80,29 @@ typedef struct sr__vtx {
     float var[SR__MAX_VARYINGS];
 } sr__vtx;
 
-/* ---- a triangle after setup (setup.c), ready for coverage ---- */
+/* ---- a triangle after setup (setup.c), ready for coverage ----
+ * Every plane is written in pixel offsets (dx, dy) from vertex 0, so a value
+ * at pixel (x, y) is plane0 + px * dx + py * dy with dx = x + 1/2 - ox: a
+ * pure function of the pixel, whatever order the pixels are visited in. */
 typedef struct sr__tri {
     int64_t A[3], B[3], C[3];  /* edge functions E_i(p) = A p.x + B p.y + C
-                                  in fixed point, bias folded into C */
+                                  at pixel centres, bias folded into C */
+    double inv_a[3];           /* 1/A[i] (0 when A[i] = 0), for row spans */
     int x0, y0, x1, y1;        /* inclusive pixel bounding box (clamped) */
     float ox, oy;              /* vertex 0 in pixels (snapped) */
-    float l1x, l1y, l2x, l2y;  /* lambda1/2 = l?x * dx + l?y * dy */
-    float z0, dz1, dz2;        /* depth plane */
-    float q0, q1, q2;          /* 1/w per vertex (perspective) */
+    float l1x, l1y, l2x, l2y;  /* barycentrics lambda1/2 (probe reports) */
+    float z0, zx, zy;          /* depth plane (depth is screen-linear) */
+    float q0, qx, qy;          /* 1/w plane (1 when not perspective) */
+    float qv[3];               /* 1/w at the vertices (probe reports) */
     sr_vec3 flat_color;        /* flat / constant variants */
     sr_vec3 face_normal;       /* eye space, for Phong fallbacks */
     int source;                /* index of the mesh triangle */
     uint32_t vid[3];           /* its mesh vertices (probe reports) */
     bool swapped;              /* setup exchanged vertices 1 and 2 */
     bool clipped;              /* a piece of a clipped triangle */
-    float v0[SR__MAX_VARYINGS], d1[SR__MAX_VARYINGS], d2[SR__MAX_VARYINGS];
+    /* varying k over w: a0[k] + ax[k] dx + ay[k] dy; times 1/(1/w) = the
+     * perspective-correct value (Vulkan primsrast: f/w and 1/w are linear) */
+    float a0[SR__MAX_VARYINGS], ax[SR__MAX_VARYINGS], ay[SR__MAX_VARYINGS];
 } sr__tri;
 
 /* Fixed per draw while rasterising (read-only, shared by the tiles). */

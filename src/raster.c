@@ -29,24 +29,6 @@ enum {
     RF_PROBE = 16       /* report to rs->probe (one pixel only) */
 };
 
-static inline float clamp01(float x) { return fminf(fmaxf(x, 0.0f), 1.0f); }
-
-static inline void write_color(sr_framebuffer *fb, size_t idx, sr_vec3 c)
-{
-    float r = clamp01(c.x), g = clamp01(c.y), b = clamp01(c.z);
-    uint8_t *p = fb->rgba8 + idx * 4;
-    p[0] = sr_unorm8(r);
-    p[1] = sr_unorm8(g);
-    p[2] = sr_unorm8(b);
-    p[3] = 255;
-    if (fb->color) {
-        float *f = fb->color + idx * 3;
-        f[0] = r;
-        f[1] = g;
-        f[2] = b;
-    }
-}
-
 /* Phong: renormalise the interpolated normal (unless the knob says not to),
  * fall back to the face normal when it vanishes (opposite vertex normals),
  * rebuild the tangent frame, light. */
@@ -85,19 +67,24 @@ static sr_vec3 shade_pixel(const sr__raster_state *rs, const sr__tri *tri, const
  * vertices, the barycentrics and the depth test. setup.c may have swapped
  * vertices 1 and 2 to orient the triangle; the report maps the weights back
  * to the triangle's own vertex order (tri->vid). */
-static void probe_begin(const sr__raster_state *rs, const sr__tri *tri, sr_probe_hit *h, float l1, float l2, float z,
+static void probe_begin(const sr__raster_state *rs, const sr__tri *tri, sr_probe_hit *h, float dx, float dy, float z,
                         float stored, bool pass)
 {
     memset(h, 0, sizeof *h);
     h->event = SR_PROBE_FRAGMENT;
     h->triangle = tri->source;
+    float l1 = tri->l1x * dx + tri->l1y * dy, l2 = tri->l2x * dx + tri->l2y * dy, l0 = 1.0f - l1 - l2;
+    /* the weights the planes amount to: lambda_i q_i / sum (perspective) */
+    float p0 = l0 * tri->qv[0], p1 = l1 * tri->qv[1], p2 = l2 * tri->qv[2];
+    float inv = 1.0f / (p0 + p1 + p2);
     float a1 = tri->swapped ? l2 : l1, a2 = tri->swapped ? l1 : l2;
-    h->lambda[0] = 1.0f - l1 - l2;
+    float w1 = (tri->swapped ? p2 : p1) * inv, w2 = (tri->swapped ? p1 : p2) * inv;
+    h->lambda[0] = l0;
     h->lambda[1] = a1;
     h->lambda[2] = a2;
-    h->weight[0] = h->lambda[0];
-    h->weight[1] = a1;
-    h->weight[2] = a2;
+    h->weight[0] = p0 * inv;
+    h->weight[1] = w1;
+    h->weight[2] = w2;
     h->clipped = tri->clipped;
     h->depth = z;
     h->stored_depth = stored;
@@ -117,6 +104,43 @@ static void probe_begin(const sr__raster_state *rs, const sr__tri *tri, sr_probe
     }
 }
 
+/* The pixels of row y that lie inside all three edges, intersected with
+ * [*xa, *xb]; false when none. The span comes from the exact integer edge
+ * functions: a double estimate -K/A, then corrected by evaluating E itself,
+ * so the result is exactly the set of x with every E(x, y) >= 0. */
+static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
+{
+    int64_t lo = *xa, hi = *xb;
+    for (int e = 0; e < 3; e++) {
+        int64_t A = t->A[e], K = t->B[e] * y + t->C[e];
+        if (A == 0) {
+            if (K < 0) return false;
+            continue;
+        }
+        if (A > 0) { /* E grows with x: find the first x inside */
+            if (A * lo + K >= 0) continue;
+            if (A * hi + K < 0) return false;
+            double est = ceil(-(double)K * t->inv_a[e]);
+            int64_t x = est <= (double)lo ? lo + 1 : est >= (double)hi ? hi : (int64_t)est;
+            while (A * x + K < 0) x++;
+            while (A * (x - 1) + K >= 0) x--;
+            lo = x;
+        } else { /* E falls with x: find the last x inside */
+            if (A * hi + K >= 0) continue;
+            if (A * lo + K < 0) return false;
+            double est = floor(-(double)K * t->inv_a[e]);
+            int64_t x = est <= (double)lo ? lo : est >= (double)hi ? hi - 1 : (int64_t)est;
+            while (A * x + K < 0) x--;
+            while (A * (x + 1) + K >= 0) x++;
+            hi = x;
+        }
+        if (lo > hi) return false;
+    }
+    *xa = (int)lo;
+    *xb = (int)hi;
+    return true;
+}
+
 SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
                             sr__raster_counts *counts, const unsigned F)
 {
@@ -124,65 +148,75 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     int x0 = tri->x0 > rx0 ? tri->x0 : rx0, x1 = tri->x1 < rx1 ? tri->x1 : rx1;
     int y0 = tri->y0 > ry0 ? tri->y0 : ry0, y1 = tri->y1 < ry1 ? tri->y1 : ry1;
     if (x0 > x1 || y0 > y1) return;
-    const int nvar = (F & (RF_COLOR | RF_PHONG)) ? rs->nvar : 0;
-    const sr_depth_func df = rs->depth_func;
+    /* colour variants carry exactly the 3 colour floats at offset 0 */
+    const int nvar = (F & RF_COLOR) ? 3 : (F & RF_PHONG) ? rs->nvar : 0;
+    const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
     const bool dwrite = rs->depth_write;
-    const int oc = rs->plan->off_color;
+    /* Per-triangle constants in locals: the framebuffer stores below go
+     * through byte pointers, which may alias anything, so the compiler would
+     * otherwise reload every plane coefficient for every pixel. */
+    const float ox = tri->ox, oy = tri->oy, zx = tri->zx, qx = tri->qx;
+    const sr_vec3 flat = tri->flat_color;
+    float ax[SR__MAX_VARYINGS], row[SR__MAX_VARYINGS], var[SR__MAX_VARYINGS];
+    for (int k = 0; k < nvar; k++) ax[k] = tri->ax[k];
+    const size_t width = (size_t)fb->width;
     uint64_t tested = 0, passed = 0;
-    float var[SR__MAX_VARYINGS];
     for (int y = y0; y <= y1; y++) {
-        int64_t e0 = tri->A[0] * x0 + tri->B[0] * y + tri->C[0];
-        int64_t e1 = tri->A[1] * x0 + tri->B[1] * y + tri->C[1];
-        int64_t e2 = tri->A[2] * x0 + tri->B[2] * y + tri->C[2];
-        const float dy = ((float)y + 0.5f) - tri->oy;
-        const float l1y = tri->l1y * dy, l2y = tri->l2y * dy;
-        size_t row = (size_t)y * (size_t)fb->width;
-        for (int x = x0; x <= x1; x++, e0 += tri->A[0], e1 += tri->A[1], e2 += tri->A[2]) {
-            if ((e0 | e1 | e2) < 0) continue;
-            const float dx = ((float)x + 0.5f) - tri->ox;
-            const float l1 = tri->l1x * dx + l1y;
-            const float l2 = tri->l2x * dx + l2y;
-            const float z = tri->z0 + l1 * tri->dz1 + l2 * tri->dz2;
-            size_t idx = row + (size_t)x;
-            tested++;
-            float stored = fb->depth[idx];
+        int xa = x0, xb = x1;
+        if (!row_span(tri, y, &xa, &xb)) continue;
+        tested += (uint64_t)(xb - xa + 1);
+        /* row-constant parts of every plane: functions of y alone */
+        const float dy = ((float)y + 0.5f) - oy;
+        const float zrow = tri->z0 + tri->zy * dy;
+        const float qrow = tri->q0 + tri->qy * dy;
+        for (int k = 0; k < nvar; k++) row[k] = tri->a0[k] + tri->ay[k] * dy;
+        const size_t rowi = (size_t)y * width;
+        float *restrict depth = fb->depth + rowi;
+        uint8_t *restrict rgba = fb->rgba8 + rowi * 4;
+        float *restrict fcol = fb->color ? fb->color + rowi * 3 : NULL;
+        for (int x = xa; x <= xb; x++) {
+            const float dx = ((float)x + 0.5f) - ox;
+            const float z = zrow + zx * dx;
+            const float stored = depth[x];
             /* reversed depth: nearer is larger */
-            bool pass = df == SR_DEPTH_ALWAYS || (df == SR_DEPTH_LESS ? z > stored : z >= stored);
+            const bool pass = always || z > stored || (lequal && z == stored);
             sr_probe_hit hit;
             if (F & RF_PROBE) {
-                probe_begin(rs, tri, &hit, l1, l2, z, stored, pass);
+                probe_begin(rs, tri, &hit, dx, dy, z, stored, pass);
                 if (!pass) rs->probe->hit(rs->probe->user, &hit);
             }
             if (!pass) continue;
             passed++;
-            if (dwrite) fb->depth[idx] = z;
+            if (dwrite) depth[x] = z;
             sr_vec3 color;
-            float b1 = l1, b2 = l2;
             if (F & RF_CONSTANT) {
-                color = tri->flat_color;
+                color = flat;
             } else {
-                if (F & RF_PERSPECTIVE) {
-                    float p0 = (1.0f - l1 - l2) * tri->q0, p1 = l1 * tri->q1, p2 = l2 * tri->q2;
-                    float r = 1.0f / (p0 + p1 + p2);
-                    b1 = p1 * r;
-                    b2 = p2 * r;
-                }
-                for (int k = 0; k < nvar; k++) var[k] = tri->v0[k] + b1 * tri->d1[k] + b2 * tri->d2[k];
+                const float r = (F & RF_PERSPECTIVE) ? 1.0f / (qrow + qx * dx) : 1.0f;
                 if (F & RF_COLOR) {
-                    color = sr_v3(var[oc], var[oc + 1], var[oc + 2]);
+                    /* the same expression as the loop below, unrolled */
+                    color = sr_v3((row[0] + ax[0] * dx) * r, (row[1] + ax[1] * dx) * r, (row[2] + ax[2] * dx) * r);
                 } else {
+                    for (int k = 0; k < nvar; k++) var[k] = (row[k] + ax[k] * dx) * r;
                     counts->pixels_lit++;
                     color = shade_pixel(rs, tri, var, &counts->shade, (F & RF_PROBE) ? &hit.normal : NULL,
                                         (F & RF_PROBE) ? &hit.position : NULL);
                 }
             }
-            write_color(fb, idx, color);
+            const float cr = sr__sat(color.x), cg = sr__sat(color.y), cb = sr__sat(color.z);
+            uint8_t *p = rgba + (size_t)x * 4;
+            p[0] = sr__unorm8(cr);
+            p[1] = sr__unorm8(cg);
+            p[2] = sr__unorm8(cb);
+            p[3] = 255;
+            if (fcol) {
+                fcol[3 * x] = cr;
+                fcol[3 * x + 1] = cg;
+                fcol[3 * x + 2] = cb;
+            }
             if (F & RF_PROBE) {
-                hit.weight[0] = 1.0f - b1 - b2;
-                hit.weight[1] = tri->swapped ? b2 : b1;
-                hit.weight[2] = tri->swapped ? b1 : b2;
                 hit.color = color;
-                memcpy(hit.rgba, fb->rgba8 + idx * 4, 4);
+                memcpy(hit.rgba, p, 4);
                 rs->probe->hit(rs->probe->user, &hit);
             }
         }

@@ -102,27 +102,36 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
         t->B[e] = B * one;
         t->C[e] = C + (A + B) * half;
     }
+    for (int e = 0; e < 3; e++) t->inv_a[e] = t->A[e] != 0 ? 1.0 / (double)t->A[e] : 0.0;
     /* barycentric planes relative to vertex 0, in pixels */
     double inv = 1.0 / (double)area2;
     t->ox = (float)((double)sx[0] / (double)one);
     t->oy = (float)((double)sy[0] / (double)one);
     /* lambda1 is edge 1 (2->0), lambda2 edge 2 (0->1); both vanish at v0 */
-    t->l1x = (float)((double)(sy[2] - sy[0]) * (double)one * inv);
-    t->l1y = (float)((double)(sx[0] - sx[2]) * (double)one * inv);
-    t->l2x = (float)((double)(sy[0] - sy[1]) * (double)one * inv);
-    t->l2y = (float)((double)(sx[1] - sx[0]) * (double)one * inv);
+    double l1x = (double)(sy[2] - sy[0]) * (double)one * inv, l1y = (double)(sx[0] - sx[2]) * (double)one * inv;
+    double l2x = (double)(sy[0] - sy[1]) * (double)one * inv, l2y = (double)(sx[1] - sx[0]) * (double)one * inv;
+    t->l1x = (float)l1x;
+    t->l1y = (float)l1y;
+    t->l2x = (float)l2x;
+    t->l2y = (float)l2y;
     const sr__vtx *w0 = v[order[0]], *w1 = v[order[1]], *w2 = v[order[2]];
-    float za = z[order[0]], zb = z[order[1]], zc = z[order[2]];
-    t->z0 = za;
-    t->dz1 = zb - za;
-    t->dz2 = zc - za;
-    t->q0 = perspective ? q[order[0]] : 1.0f;
-    t->q1 = perspective ? q[order[1]] : 1.0f;
-    t->q2 = perspective ? q[order[2]] : 1.0f;
+    double za = (double)z[order[0]], zb = (double)z[order[1]], zc = (double)z[order[2]];
+    t->z0 = (float)za;
+    t->zx = (float)(l1x * (zb - za) + l2x * (zc - za));
+    t->zy = (float)(l1y * (zb - za) + l2y * (zc - za));
+    double qa = perspective ? (double)q[order[0]] : 1.0, qb = perspective ? (double)q[order[1]] : 1.0,
+           qc = perspective ? (double)q[order[2]] : 1.0;
+    t->qv[0] = (float)qa;
+    t->qv[1] = (float)qb;
+    t->qv[2] = (float)qc;
+    t->q0 = (float)qa;
+    t->qx = (float)(l1x * (qb - qa) + l2x * (qc - qa));
+    t->qy = (float)(l1y * (qb - qa) + l2y * (qc - qa));
     for (int k = 0; k < nvar; k++) {
-        t->v0[k] = w0->var[k];
-        t->d1[k] = w1->var[k] - w0->var[k];
-        t->d2[k] = w2->var[k] - w0->var[k];
+        double fa = (double)w0->var[k] * qa, fb = (double)w1->var[k] * qb, fc = (double)w2->var[k] * qc;
+        t->a0[k] = (float)fa;
+        t->ax[k] = (float)(l1x * (fb - fa) + l2x * (fc - fa));
+        t->ay[k] = (float)(l1y * (fb - fa) + l2y * (fc - fa));
     }
     return SR__SETUP_OK;
 }

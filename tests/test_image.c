@@ -146,6 +146,26 @@ static void test_unorm8(void **state)
     assert_int_equal(sr_unorm8(0.49999997f / 255.0f), 0);
     assert_int_equal(sr_unorm8(0.5f), 128); /* 127.5 rounds half away from zero */
     for (int q = 0; q < 256; q++) assert_int_equal(sr_unorm8((float)q / 255.0f), q);
+    /* every float in [0, 1] against the reference rule round(c * 255) */
+    /* (a sample of every 61st float, plus every float within 4096 ulps of
+     * each rounding boundary (k + 1/2) / 255, where a wrong rule would fail) */
+    for (uint32_t bits = 0; bits <= 0x3f800000u; bits += 61) {
+        float c;
+        memcpy(&c, &bits, 4);
+        int want = (int)roundf(c * 255.0f);
+        if (sr_unorm8(c) != want) fail_msg("sr_unorm8(%.9g) = %d, round gives %d", (double)c, sr_unorm8(c), want);
+    }
+    for (int k = 0; k < 255; k++) {
+        float mid = ((float)k + 0.5f) / 255.0f;
+        uint32_t mb;
+        memcpy(&mb, &mid, 4);
+        for (uint32_t bits = mb - 4096; bits <= mb + 4096; bits++) {
+            float c;
+            memcpy(&c, &bits, 4);
+            int want = (int)roundf(c * 255.0f);
+            if (sr_unorm8(c) != want) fail_msg("sr_unorm8(%.9g) = %d, round gives %d", (double)c, sr_unorm8(c), want);
+        }
+    }
     /* midpoints between codes go to the nearer code */
     for (int q = 0; q < 255; q++) {
         assert_int_equal(sr_unorm8(((float)q + 0.49f) / 255.0f), q);
