@@ -100,9 +100,12 @@ typedef struct sr__tri {
     uint32_t vid[3];           /* its mesh vertices (probe reports) */
     bool swapped;              /* setup exchanged vertices 1 and 2 */
     bool clipped;              /* a piece of a clipped triangle */
-    /* varying k over w: a0[k] + ax[k] dx + ay[k] dy; times 1/(1/w) = the
-     * perspective-correct value (Vulkan primsrast: f/w and 1/w are linear) */
-    float a0[SR__MAX_VARYINGS], ax[SR__MAX_VARYINGS], ay[SR__MAX_VARYINGS];
+    /* perspective weights: mu_i = lambda_i q_i is screen-linear, so
+     * b_i = mu_i / (1/w) (Vulkan primsrast: f/w and 1/w are linear); then
+     * varying k = v0[k] + b1 d1[k] + b2 d2[k], which reproduces a constant
+     * exactly and vertex 0's value exactly */
+    float m10, m1x, m1y, m20, m2x, m2y;
+    float v0[SR__MAX_VARYINGS], d1[SR__MAX_VARYINGS], d2[SR__MAX_VARYINGS];
 } sr__tri;
 
 /* Fixed per draw while rasterising (read-only, shared by the tiles). */

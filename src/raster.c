@@ -157,8 +157,13 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
      * otherwise reload every plane coefficient for every pixel. */
     const float ox = tri->ox, oy = tri->oy, zx = tri->zx, qx = tri->qx;
     const sr_vec3 flat = tri->flat_color;
-    float ax[SR__MAX_VARYINGS], row[SR__MAX_VARYINGS], var[SR__MAX_VARYINGS];
-    for (int k = 0; k < nvar; k++) ax[k] = tri->ax[k];
+    const float m1x = tri->m1x, m2x = tri->m2x;
+    float v0[SR__MAX_VARYINGS], d1[SR__MAX_VARYINGS], d2[SR__MAX_VARYINGS], var[SR__MAX_VARYINGS];
+    for (int k = 0; k < nvar; k++) {
+        v0[k] = tri->v0[k];
+        d1[k] = tri->d1[k];
+        d2[k] = tri->d2[k];
+    }
     const size_t width = (size_t)fb->width;
     uint64_t tested = 0, passed = 0;
     for (int y = y0; y <= y1; y++) {
@@ -169,7 +174,7 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
         const float dy = ((float)y + 0.5f) - oy;
         const float zrow = tri->z0 + tri->zy * dy;
         const float qrow = tri->q0 + tri->qy * dy;
-        for (int k = 0; k < nvar; k++) row[k] = tri->a0[k] + tri->ay[k] * dy;
+        const float m1row = tri->m10 + tri->m1y * dy, m2row = tri->m20 + tri->m2y * dy;
         const size_t rowi = (size_t)y * width;
         float *restrict depth = fb->depth + rowi;
         uint8_t *restrict rgba = fb->rgba8 + rowi * 4;
@@ -192,12 +197,23 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
             if (F & RF_CONSTANT) {
                 color = flat;
             } else {
-                const float r = (F & RF_PERSPECTIVE) ? 1.0f / (qrow + qx * dx) : 1.0f;
+                float b1 = m1row + m1x * dx, b2 = m2row + m2x * dx;
+                if (F & RF_PERSPECTIVE) {
+                    const float r = 1.0f / (qrow + qx * dx);
+                    b1 *= r;
+                    b2 *= r;
+                }
+                if (F & RF_PROBE) {
+                    hit.weight[0] = 1.0f - b1 - b2;
+                    hit.weight[1] = tri->swapped ? b2 : b1;
+                    hit.weight[2] = tri->swapped ? b1 : b2;
+                }
                 if (F & RF_COLOR) {
                     /* the same expression as the loop below, unrolled */
-                    color = sr_v3((row[0] + ax[0] * dx) * r, (row[1] + ax[1] * dx) * r, (row[2] + ax[2] * dx) * r);
+                    color = sr_v3(v0[0] + b1 * d1[0] + b2 * d2[0], v0[1] + b1 * d1[1] + b2 * d2[1],
+                                  v0[2] + b1 * d1[2] + b2 * d2[2]);
                 } else {
-                    for (int k = 0; k < nvar; k++) var[k] = (row[k] + ax[k] * dx) * r;
+                    for (int k = 0; k < nvar; k++) var[k] = v0[k] + b1 * d1[k] + b2 * d2[k];
                     counts->pixels_lit++;
                     color = shade_pixel(rs, tri, var, &counts->shade, (F & RF_PROBE) ? &hit.normal : NULL,
                                         (F & RF_PROBE) ? &hit.position : NULL);

@@ -127,11 +127,17 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
     t->q0 = (float)qa;
     t->qx = (float)(l1x * (qb - qa) + l2x * (qc - qa));
     t->qy = (float)(l1y * (qb - qa) + l2y * (qc - qa));
+    /* mu1 = lambda1 q1 and mu2 = lambda2 q2, planes in (dx, dy) */
+    t->m10 = 0.0f;
+    t->m1x = (float)(l1x * qb);
+    t->m1y = (float)(l1y * qb);
+    t->m20 = 0.0f;
+    t->m2x = (float)(l2x * qc);
+    t->m2y = (float)(l2y * qc);
     for (int k = 0; k < nvar; k++) {
-        double fa = (double)w0->var[k] * qa, fb = (double)w1->var[k] * qb, fc = (double)w2->var[k] * qc;
-        t->a0[k] = (float)fa;
-        t->ax[k] = (float)(l1x * (fb - fa) + l2x * (fc - fa));
-        t->ay[k] = (float)(l1y * (fb - fa) + l2y * (fc - fa));
+        t->v0[k] = w0->var[k];
+        t->d1[k] = w1->var[k] - w0->var[k];
+        t->d2[k] = w2->var[k] - w0->var[k];
     }
     return SR__SETUP_OK;
 }
