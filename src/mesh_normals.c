@@ -105,6 +105,10 @@ typedef struct normals_work {
     uint32_t *group_start;    /* CSR: ngroups + 1 */
     uint32_t *group_corner;   /* CSR: 3 * triangles corner ids */
     uint32_t ngroups;
+    sr_vec3 *group_sum;       /* per group: weighted sum over all its corners */
+    float *group_total;       /* per group: sum of the weights */
+    uint32_t *group_best;     /* per group: its largest-area triangle */
+    float *group_best_len;    /* and that triangle's |cross| (0: none) */
 } normals_work;
 
 static void work_free(sr_context *ctx, normals_work *w)
@@ -115,6 +119,10 @@ static void work_free(sr_context *ctx, normals_work *w)
     sr__free(ctx, w->group);
     sr__free(ctx, w->group_start);
     sr__free(ctx, w->group_corner);
+    sr__free(ctx, w->group_sum);
+    sr__free(ctx, w->group_total);
+    sr__free(ctx, w->group_best);
+    sr__free(ctx, w->group_best_len);
 }
 
 /* The normal at position group g for a corner whose reference (own face)
@@ -122,29 +130,28 @@ static void work_free(sr_context *ctx, normals_work *w)
  * is within the crease (cos_crease) of ref; all of them when smooth. */
 static sr_vec3 group_normal(const normals_work *w, uint32_t g, sr_vec3 ref, bool smooth, float cos_crease)
 {
-    sr_vec3 sum = sr_v3(0.0f, 0.0f, 0.0f);
-    float total = 0.0f, best_len = 0.0f;
-    sr_vec3 best = sr_v3(0.0f, 0.0f, 0.0f);
     bool ref_zero = ref.x == 0.0f && ref.y == 0.0f && ref.z == 0.0f;
-    for (uint32_t i = w->group_start[g]; i < w->group_start[g + 1]; i++) {
-        uint32_t c = w->group_corner[i], t = c / 3;
-        sr_vec3 n = w->face_n[t];
-        if (w->face_len[t] > best_len) {
-            best_len = w->face_len[t];
-            best = n;
+    /* smooth, or a degenerate reference (which has no side): the whole
+     * group's sum, computed once per group in work_build */
+    sr_vec3 sum = w->group_sum[g];
+    float total = w->group_total[g];
+    if (!smooth && !ref_zero) {
+        sum = sr_v3(0.0f, 0.0f, 0.0f);
+        total = 0.0f;
+        for (uint32_t i = w->group_start[g]; i < w->group_start[g + 1]; i++) {
+            uint32_t c = w->group_corner[i];
+            sr_vec3 n = w->face_n[c / 3];
+            if (sr_vec3_dot(n, ref) < cos_crease) continue;
+            sum = sr_vec3_add(sum, sr_vec3_scale(n, w->corner_w[c]));
+            total += w->corner_w[c];
         }
-        /* a degenerate reference has no side: it takes the smooth average */
-        if (!smooth && !ref_zero && sr_vec3_dot(n, ref) < cos_crease) continue;
-        float wt = w->corner_w[c];
-        sum = sr_vec3_add(sum, sr_vec3_scale(n, wt));
-        total += wt;
     }
     float len = sr_vec3_length(sum);
     if (len > CANCEL_EPS * total && isfinite(len)) return sr_vec3_scale(sum, 1.0f / len);
     /* Cancelled (a paper-thin fold) or nothing counted: fall back to the
      * corner's own face, else the largest face here, else +z. */
     if (!ref_zero) return ref;
-    if (best_len > 0.0f) return best;
+    if (w->group_best_len[g] > 0.0f) return w->face_n[w->group_best[g]];
     return sr_v3(0.0f, 0.0f, 1.0f);
 }
 
@@ -205,6 +212,23 @@ static sr_result work_build(sr_context *ctx, const sr_mesh *mesh, sr_normal_weig
     memcpy(fill, w->group_start, ((size_t)w->ngroups + 1) * sizeof *fill);
     for (size_t c = 0; c < 3 * nt; c++) w->group_corner[fill[w->group[mesh->indices[c]]]++] = (uint32_t)c;
     sr__free(ctx, fill);
+    size_t ng = (size_t)w->ngroups + 1;
+    w->group_sum = sr__calloc(ctx, ng, sizeof *w->group_sum);
+    w->group_total = sr__calloc(ctx, ng, sizeof *w->group_total);
+    w->group_best = sr__calloc(ctx, ng, sizeof *w->group_best);
+    w->group_best_len = sr__calloc(ctx, ng, sizeof *w->group_best_len);
+    if (!w->group_sum || !w->group_total || !w->group_best || !w->group_best_len) return SR_ERR_NOMEM;
+    for (uint32_t g = 0; g < w->ngroups; g++) {
+        for (uint32_t i = w->group_start[g]; i < w->group_start[g + 1]; i++) {
+            uint32_t c = w->group_corner[i], t = c / 3;
+            w->group_sum[g] = sr_vec3_add(w->group_sum[g], sr_vec3_scale(w->face_n[t], w->corner_w[c]));
+            w->group_total[g] += w->corner_w[c];
+            if (w->face_len[t] > w->group_best_len[g]) {
+                w->group_best_len[g] = w->face_len[t];
+                w->group_best[g] = t;
+            }
+        }
+    }
     return SR_OK;
 }
 
