@@ -21,7 +21,14 @@ for bin in "$@"; do
         [ -d "$seeds" ] && cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true
     done
     if [ "$short" = obj ]; then
-        for f in data/models/*.obj; do [ -f "$f" ] && cp -n "$f" "$corpus"/ || true; done
+        # the real meshes, cut to their first 8 KiB (the parser sees the
+        # same statements; whole files would slow every execution), each
+        # behind the option byte the target reads first
+        for f in data/models/*.obj; do
+            [ -f "$f" ] || continue
+            seed="$corpus/model-$(basename "$f")"
+            [ -e "$seed" ] || { printf '\000' >"$seed"; head -c 8192 "$f" >>"$seed"; }
+        done
     fi
     if [ "$short" = ppm ]; then
         for f in $(find data tests -name '*.ppm' 2>/dev/null); do cp -n "$f" "$corpus"/ || true; done
