@@ -181,7 +181,9 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
         float *restrict fcol = fb->color ? fb->color + rowi * 3 : NULL;
         for (int x = xa; x <= xb; x++) {
             const float dx = ((float)x + 0.5f) - ox;
-            const float z = zrow + zx * dx;
+            /* the plane can overshoot [0, 1] by a rounding step at the edges
+             * of a triangle touching the near or far plane: clamp (NaN -> 0) */
+            const float z = sr__sat(zrow + zx * dx);
             const float stored = depth[x];
             /* reversed depth: nearer is larger */
             const bool pass = always || z > stored || (lequal && z == stored);
