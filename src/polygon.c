@@ -261,7 +261,7 @@ static void raster_face(pctx *p, const face *f, int64_t *rowbuf)
             /* the span holding the centre; on a tie (a centre exactly on a
              * vertex) the nearest one, clamped */
             int best = 0;
-            double best_gap = INFINITY;
+            double best_gap = (double)INFINITY;
             for (int k = 0; k + 1 < m; k += 2) {
                 double gap = v < cr[k].pos ? cr[k].pos - v : v > cr[k + 1].pos ? v - cr[k + 1].pos : 0.0;
                 if (gap < best_gap) {
