@@ -526,6 +526,84 @@ static void test_out_of_memory(void **state)
     }
 }
 
+/* The splits: which triangles each mode makes, and the saddle's centre
+ * under each diagonal (1 along 0-2, 0 along 1-3, REFERENCE 4.1). */
+static void test_triangulate_polygons(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_mesh *m = NULL;
+    assert_int_equal(sr_mesh_create(ctx, &m), SR_OK);
+    assert_int_equal(sr_mesh_enable(m, SR_MESH_COLORS), SR_OK);
+    enum { S = 33 };
+    /* a square about the centre of an S x S framebuffer, values 1 0 1 0 */
+    const float val[4] = {1, 0, 1, 0};
+    const float px[8] = {4, 29, 29, 29, 29, 4, 4, 4};
+    for (int i = 0; i < 4; i++) {
+        sr_vertex v = {.position = ts_ndc(px[2 * i], px[2 * i + 1], 0.5f, S, S), .color = {val[i], val[i], val[i], 1}};
+        assert_int_equal(sr_mesh_add_vertex(m, &v, NULL), SR_OK);
+    }
+    /* a pentagon 0 1 2 3 plus a vertex 4 (only for the fan) */
+    sr_vertex v5 = {.position = ts_ndc(2, 16, 0.5f, S, S), .color = {1, 1, 1, 1}};
+    assert_int_equal(sr_mesh_add_vertex(m, &v5, NULL), SR_OK);
+    const uint32_t quad[4] = {0, 1, 2, 3};
+    assert_int_equal(sr_mesh_add_polygon(m, quad, 4), SR_OK);
+    assert_int_equal(m->triangle_count, 2);
+
+    const uint32_t d02[6] = {0, 1, 2, 0, 2, 3}, d13[6] = {1, 2, 3, 1, 3, 0};
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_DIAGONAL_02, 0), SR_OK);
+    assert_memory_equal(m->indices, d02, sizeof d02);
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_DIAGONAL_13, 0), SR_OK);
+    assert_memory_equal(m->indices, d13, sizeof d13);
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_FAN, 5), SR_OK); /* 5 mod 4 = 1 */
+    assert_memory_equal(m->indices, d13, sizeof d13);
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_FAN, -4), SR_OK);
+    assert_memory_equal(m->indices, d02, sizeof d02);
+    assert_int_equal(m->polygon_count, 1); /* the face is kept */
+
+    /* the saddle's centre pixel under each diagonal, and the scanline 0.5 */
+    sr_framebuffer *fb = ts_fb(ctx, S, S);
+    const sr_polygon_split splits[2] = {SR_SPLIT_DIAGONAL_02, SR_SPLIT_DIAGONAL_13};
+    const int expect[2] = {255, 0};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(sr_mesh_triangulate_polygons(m, splits[k], 0), SR_OK);
+        sr_framebuffer_clear(fb, sr_v3(0.5f, 0.5f, 0.5f));
+        draw_tris(ctx, fb, m, SR_CULL_BACK);
+        assert_int_equal(ts_px(fb, S / 2, S / 2)[0], expect[k]);
+    }
+    sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+    draw_poly(ctx, fb, m, SR_SPAN_ROWS, SR_CULL_BACK);
+    assert_int_equal(ts_px(fb, S / 2, S / 2)[0], 128);
+
+    /* a kite: the shorter diagonal is 1-3 */
+    m->positions[0] = sr_v3(0, -0.9f, 0.5f);
+    m->positions[1] = sr_v3(0.3f, 0, 0.5f);
+    m->positions[2] = sr_v3(0, 0.9f, 0.5f);
+    m->positions[3] = sr_v3(-0.3f, 0, 0.5f);
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_SHORTER_DIAGONAL, 0), SR_OK);
+    assert_memory_equal(m->indices, d13, sizeof d13);
+
+    /* a pentagon fanned from its last corner */
+    const uint32_t pent[5] = {0, 1, 2, 3, 4};
+    assert_int_equal(sr_mesh_add_polygon(m, pent, 5), SR_OK);
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_FAN, -1), SR_OK);
+    assert_int_equal(m->triangle_count, 2 + 3);
+    /* the quad's fan from -1 = corner 3, then the pentagon's from 4 */
+    const uint32_t fans[15] = {3, 0, 1, 3, 1, 2, 4, 0, 1, 4, 1, 2, 4, 2, 3};
+    assert_memory_equal(m->indices, fans, sizeof fans);
+
+    /* errors leave the mesh as it was */
+    assert_int_equal(sr_mesh_triangulate_polygons(NULL, SR_SPLIT_FAN, 0), SR_ERR_NULL);
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_COUNT, 0), SR_ERR_INVALID);
+    m->polygon_indices[2] = 77;
+    assert_int_equal(sr_mesh_triangulate_polygons(m, SR_SPLIT_FAN, 0), SR_ERR_INVALID);
+    m->polygon_indices[2] = 2;
+    assert_memory_equal(m->indices, fans, sizeof fans);
+    sr_framebuffer_destroy(fb);
+    sr_mesh_destroy(m);
+    sr_context_destroy(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -539,6 +617,7 @@ int main(void)
         cmocka_unit_test(test_clipping),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_out_of_memory),
+        cmocka_unit_test(test_triangulate_polygons),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
