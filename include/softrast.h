@@ -18,5 +18,6 @@
 #include "softrast/plan.h"
 #include "softrast/image.h"
 #include "softrast/polygon.h"
+#include "softrast/accuracy.h"
 
 #endif
