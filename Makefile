@@ -134,6 +134,39 @@ bench: $(BENCH_BIN)
 	@for b in $(BENCH_BIN); do $$b out/bench || exit 1; done
 	@echo "bench: results in $(CURDIR)/out/bench/"
 
+# ---- issue 9 (speed): bench_speed and the OSMesa side-by-side ----
+#   make bench-speed  [BENCH_ARGS=--quick]  softrast's speed table and curves into out/bench/
+#   make bench-osmesa [BENCH_ARGS=--quick]  the reference scene through Mesa's OSMesa
+#       (llvmpipe, llvmpipe LP_NUM_THREADS=0, softpipe) measured beside ours; installs
+#       libosmesa6-dev with apt-get when root. Not part of `make bench`, which must
+#       build without Mesa: the program lives in tests/bench/osmesa/.
+BENCH_SUPPORT := $(sort $(wildcard tests/bench/support/*.c))
+OSMESA_HEADER := /usr/include/GL/osmesa.h
+BENCH_ARGS ?=
+.PHONY: bench-speed bench-osmesa deps-osmesa
+
+$(BUILD)/bench/bench_speed: tests/bench/bench_speed.c $(BENCH_SUPPORT) $(STATIC)
+	@mkdir -p $(@D)
+	@$(if $(Q),echo "  LINK    $@")
+	$(Q)$(CC) $(APP_CFLAGS) -Itests/bench -o $@ $< $(BENCH_SUPPORT) $(STATIC) $(LDLIBS)
+
+deps-osmesa:
+	@tools/need-package.sh libosmesa6-dev $(OSMESA_HEADER)
+
+$(BUILD)/bench/bench_osmesa: tests/bench/osmesa/bench_osmesa.c $(BENCH_SUPPORT) $(STATIC) | deps-osmesa
+	@mkdir -p $(@D)
+	@$(if $(Q),echo "  LINK    $@")
+	$(Q)$(CC) $(APP_CFLAGS) -Itests/bench -o $@ $< $(BENCH_SUPPORT) $(STATIC) -lOSMesa $(LDLIBS)
+
+bench-speed: $(BUILD)/bench/bench_speed
+	@mkdir -p out/bench
+	$(BUILD)/bench/bench_speed out/bench $(BENCH_ARGS)
+
+bench-osmesa: $(BUILD)/bench/bench_osmesa
+	@mkdir -p out/bench
+	$(BUILD)/bench/bench_osmesa out/bench $(BENCH_ARGS)
+# ---- end issue 9 ----
+
 install: lib $(if $(CLI_SRC),$(CLI))
 	install -d $(DESTDIR)$(PREFIX)/include/softrast $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin
 	install -m 644 include/softrast.h $(DESTDIR)$(PREFIX)/include/

@@ -1,0 +1,125 @@
+/* refscene.c: the issue-9 reference scene (refscene.h) as softrast state,
+ * and the clock/statistics helpers of the speed benchmarks. */
+#include "refscene.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <stdio.h>
+#include <unistd.h>
+
+void rs_scene_init(rs_scene *s, const sr_mesh *mesh, sr_shading shading, int lights, float aspect)
+{
+    memset(s, 0, sizeof *s);
+    if (lights < 1) lights = 1;
+    if (lights > 64) lights = 64;
+    const float pi = 3.14159265358979f;
+    for (int i = 0; i < lights; i++) {
+        /* light 0 is (2, 2, 1); the others share its radius about the z
+         * axis and its z, so they are equally far from the sphere */
+        float a = 0.25f * pi + 2.0f * pi * (float)i / (float)lights;
+        float r = sqrtf(8.0f);
+        sr_light *l = &s->light_store[i];
+        l->kind = SR_LIGHT_POINT;
+        l->space = SR_SPACE_EYE;
+        l->position = i == 0 ? sr_v3(2.0f, 2.0f, 1.0f) : sr_v3(r * cosf(a), r * sinf(a), 1.0f);
+        l->ambient = sr_v3(0.1f, 0.1f, 0.1f);
+        l->diffuse = sr_v3(1.0f, 1.0f, 1.0f);
+        l->specular = sr_v3(1.0f, 1.0f, 1.0f);
+        l->attenuation = true;
+        l->k0 = 1.0f;
+        l->k1 = 0.1f;
+        l->k2 = 0.02f;
+    }
+    s->material.ambient = sr_v3(0.8f, 0.3f, 0.2f);
+    s->material.diffuse = sr_v3(0.8f, 0.3f, 0.2f);
+    s->material.specular = sr_v3(0.5f, 0.5f, 0.5f);
+    s->material.shininess = 32.0f;
+    s->scene.view = sr_mat4_translate(sr_v3(0.0f, 0.0f, -RS_DISTANCE));
+    s->scene.projection = sr_mat4_perspective(RS_FOVY_DEG * pi / 180.0f, aspect, RS_NEAR, RS_FAR);
+    s->scene.global_ambient = sr_v3(0.2f, 0.2f, 0.2f); /* GL_LIGHT_MODEL_AMBIENT default */
+    s->scene.lights = s->light_store;
+    s->scene.light_count = lights;
+    s->scene.local_viewer = false;
+    s->draw.mesh = mesh;
+    s->draw.material = &s->material;
+    s->draw.shading = shading;
+    s->draw.cull = SR_CULL_BACK;
+    s->draw.depth_func = SR_DEPTH_LESS;
+    /* GL clamps lit vertex colours before interpolating (GL 2.14.6) */
+    s->draw.clamp_vertex_colors = true;
+}
+
+sr_mat4 rs_model(int frame)
+{
+    return sr_mat4_rotate_y((float)(frame % 360) * 3.14159265358979f / 180.0f);
+}
+
+sr_result rs_frame(sr_context *ctx, sr_framebuffer *fb, rs_scene *s, int frame, sr_stats *stats)
+{
+    sr_framebuffer_clear(fb, sr_v3(0.0f, 0.0f, 0.0f));
+    s->draw.model = rs_model(frame);
+    return sr_draw(ctx, fb, &s->scene, &s->draw, stats);
+}
+
+double rs_now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+double rs_cpu_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+const char *rs_load_note(void)
+{
+    static char note[128];
+    double l1 = -1.0, l5 = -1.0;
+    FILE *f = fopen("/proc/loadavg", "r");
+    if (f) {
+        if (fscanf(f, "%lf %lf", &l1, &l5) != 2) l1 = l5 = -1.0;
+        fclose(f);
+    }
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    snprintf(note, sizeof note, "load average %.2f (1 min) %.2f (5 min) on %ld cores", l1, l5, cores);
+    return note;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+double rs_quantile(double *v, int n, double q)
+{
+    if (n <= 0) return 0.0;
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    int k = (int)(q * (double)(n - 1) + 0.5);
+    if (k < 0) k = 0;
+    if (k > n - 1) k = n - 1;
+    return v[k];
+}
+
+double rs_median(double *v, int n)
+{
+    if (n <= 0) return 0.0;
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+const char *rs_shading_name(sr_shading s)
+{
+    switch (s) {
+    case SR_SHADING_FLAT: return "flat";
+    case SR_SHADING_GOURAUD: return "gouraud";
+    case SR_SHADING_PHONG: return "phong";
+    case SR_SHADING_UNLIT: return "unlit";
+    default: return "?";
+    }
+}
