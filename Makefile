@@ -106,10 +106,10 @@ $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@$(if $(Q),echo "  LINK    $@")
 	$(Q)$(CC) $(APP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS)
 
-$(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC)
+$(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC) | deps-cmocka
 	@mkdir -p $(@D)
 	@$(if $(Q),echo "  LINK    $@")
-	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) $(LDLIBS)
+	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) -lcmocka $(LDLIBS)
 
 examples: $(EXAMPLE_BIN)
 
@@ -150,3 +150,10 @@ clean:
 	rm -rf build out
 
 -include $(LIB_OBJ:.o=.d)
+
+# issue 7 (accuracy): only the accuracy benchmark; ROUNDS=N timing rounds.
+ROUNDS ?= 9
+.PHONY: bench-accuracy
+bench-accuracy: $(BUILD)/bench/bench_accuracy
+	@mkdir -p out/bench
+	$(BUILD)/bench/bench_accuracy out/bench $(ROUNDS)

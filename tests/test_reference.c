@@ -9,6 +9,7 @@
 #include <string.h>
 #include "support.h"
 #include "scenes.h"
+#include "accuracy_scene.h"
 
 #define W 64
 #define H 48
@@ -363,6 +364,80 @@ static void depth_test_between_shapes(void **state)
     sr_context_destroy(ctx);
 }
 
+/* Convergence on the specular scene of the benchmark (accuracy_scene.c,
+ * 256x256): the rasterizer approaches the reference as the sphere is
+ * tessellated finer, and the shading modes rank as theory predicts
+ * (REFERENCE 4.2, 4.3): Gouraud interpolates the colour, whose error falls
+ * as h^2 but whose constant grows with the shininess; Phong interpolates
+ * the normal, whose error falls as h^2 with a small constant; flat is O(h).
+ * Errors only, no timing. */
+
+static void convergence(void **state)
+{
+    (void)state;
+    double conv_rmse[3][6];
+    sr_context *ctx = ts_context();
+    as_scene s;
+    as_scene_init(&s, 256, 256);
+    sr_framebuffer *ref = ts_fb(ctx, 256, 256), *fb = ts_fb(ctx, 256, 256);
+    assert_int_equal(as_reference(ctx, ref, &s, NULL), SR_OK);
+    const int segs[6] = {8, 16, 32, 64, 128, 256};
+    const sr_shading modes[3] = {SR_SHADING_FLAT, SR_SHADING_GOURAUD, SR_SHADING_PHONG};
+    int64_t edge[6];
+    for (int k = 0; k < 6; k++) {
+        sr_mesh *m = as_sphere_mesh(ctx, segs[k]);
+        assert_non_null(m);
+        for (int i = 0; i < 3; i++) {
+            sr_error_metrics e;
+            assert_int_equal(as_render(ctx, fb, &s, m, (sr_draw_desc){.shading = modes[i]}, NULL), SR_OK);
+            assert_int_equal(sr_error_measure(ctx, fb, ref, &e), SR_OK);
+            conv_rmse[i][k] = e.rmse;
+            /* the mesh is inscribed in the sphere: its silhouette lies
+             * inside the reference's, never outside */
+            assert_true(e.only_test <= 2);
+            edge[k] = e.only_reference;
+            if (k > 0) assert_true(e.rmse < conv_rmse[i][k - 1]); /* falls with tessellation */
+        }
+        if (k > 0) assert_true(edge[k] < edge[k - 1] || edge[k] == 0);
+        /* Phong is the most accurate at every tessellation */
+        assert_true(conv_rmse[2][k] < conv_rmse[1][k]);
+        assert_true(conv_rmse[2][k] < conv_rmse[0][k]);
+        /* Gouraud beats flat once the vertices resolve the highlight (from
+         * 32 segments; at 16 and 24 its smeared highlight scores worse in
+         * RMSE than flat's facets, docs/accuracy.md) */
+        if (segs[k] >= 32) assert_true(conv_rmse[1][k] < conv_rmse[0][k]);
+        sr_mesh_destroy(m);
+    }
+    assert_int_equal((int)edge[5], 0);
+    /* the crossover: Phong at 32 segments beats Gouraud at 96 (three times
+     * finer, nine times the triangles) and loses to Gouraud at 128 */
+    double g[2];
+    const int gsegs[2] = {96, 128};
+    for (int k = 0; k < 2; k++) {
+        sr_mesh *m = as_sphere_mesh(ctx, gsegs[k]);
+        sr_error_metrics e;
+        assert_int_equal(as_render(ctx, fb, &s, m, (sr_draw_desc){.shading = SR_SHADING_GOURAUD}, NULL), SR_OK);
+        assert_int_equal(sr_error_measure(ctx, fb, ref, &e), SR_OK);
+        g[k] = e.rmse;
+        sr_mesh_destroy(m);
+    }
+    assert_true(conv_rmse[2][2] < g[0]);
+    assert_true(conv_rmse[2][2] > g[1]);
+    /* quadratic convergence of Phong and Gouraud between 64 and 256
+     * segments: halving h divides the error by about 4 (3 to 5.5 here);
+     * flat only by about 2 (1.6 to 2.4) */
+    for (int k = 4; k < 6; k++) {
+        double rp = conv_rmse[2][k - 1] / conv_rmse[2][k], rg = conv_rmse[1][k - 1] / conv_rmse[1][k];
+        double rf = conv_rmse[0][k - 1] / conv_rmse[0][k];
+        assert_true(rp > 3.0 && rp < 5.5);
+        assert_true(rg > 3.0 && rg < 5.5);
+        assert_true(rf > 1.6 && rf < 2.4);
+    }
+    sr_framebuffer_destroy(ref);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
 static void errors(void **state)
 {
     (void)state;
@@ -419,6 +494,7 @@ int main(void)
         cmocka_unit_test(torus_depth_matches_sphere_tracing),
         cmocka_unit_test(plane_and_cylinder),
         cmocka_unit_test(depth_test_between_shapes),
+        cmocka_unit_test(convergence),
         cmocka_unit_test(errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
