@@ -106,10 +106,10 @@ $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@$(if $(Q),echo "  LINK    $@")
 	$(Q)$(CC) $(APP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS)
 
-$(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC)
+$(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC) | deps-cmocka
 	@mkdir -p $(@D)
 	@$(if $(Q),echo "  LINK    $@")
-	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) $(LDLIBS)
+	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) -lcmocka $(LDLIBS)
 
 examples: $(EXAMPLE_BIN)
 

@@ -244,7 +244,7 @@ static void check_scene(checker *k, sr_context *ctx, const ts_fx_config *c, cons
 
 typedef struct fixture {
     sr_context *ctx;
-    sr_mesh mesh;
+    sr_mesh *mesh;
     run sp, ge;
 } fixture;
 
@@ -253,8 +253,8 @@ static int setup(void **state)
     fixture *f = calloc(1, sizeof *f);
     if (!f) return -1;
     f->ctx = ts_context();
-    f->mesh = ts_fx_sphere(STACKS, SLICES);
-    if (!f->mesh.positions) return -1;
+    f->mesh = ts_fx_sphere(f->ctx, STACKS, SLICES);
+    if (!f->mesh) return -1;
     f->sp.fb = ts_fb(f->ctx, W, H);
     f->ge.fb = ts_fb(f->ctx, W, H);
     *state = f;
@@ -266,7 +266,7 @@ static int teardown(void **state)
     fixture *f = *state;
     sr_framebuffer_destroy(f->sp.fb);
     sr_framebuffer_destroy(f->ge.fb);
-    ts_fx_sphere_free(&f->mesh);
+    sr_mesh_destroy(f->mesh);
     sr_context_destroy(f->ctx);
     free(f);
     return 0;
@@ -293,7 +293,7 @@ static void test_matrix_terms(void **state)
                                       .attenuation = (terms >> 4) & 1,
                                       .ortho = ortho,
                                       .shading = modes[mi]};
-                    check_scene(&k, f->ctx, &c, &f->mesh, &f->sp, &f->ge);
+                    check_scene(&k, f->ctx, &c, f->mesh, &f->sp, &f->ge);
                     scenes++;
                 }
     printf("  %d scenes, %d failed checks\n", scenes, k.failures);
@@ -324,7 +324,7 @@ static void test_matrix_models(void **state)
                                           .ortho = ortho,
                                           .model = mo < 0 ? NULL : models[mo],
                                           .shading = modes[mi]};
-                        check_scene(&k, f->ctx, &c, &f->mesh, &f->sp, &f->ge);
+                        check_scene(&k, f->ctx, &c, f->mesh, &f->sp, &f->ge);
                         scenes++;
                     }
     printf("  %d scenes, %d failed checks\n", scenes, k.failures);
@@ -348,7 +348,7 @@ static void test_lambert_directional_no_position(void **state)
     ts_fx_scene s;
     ts_fx_build(&(ts_fx_config){.lights = TS_FX_DIRECTIONAL, .mat_specular = true, .light_specular = true,
                                 .local_viewer = true, .model = &sr_lighting_lambert, .shading = SR_SHADING_PHONG},
-                &f->mesh, &s);
+                f->mesh, &s);
     render(f, &s, &f->sp);
     assert_int_equal(f->sp.plan.varyings, SR_VARYING_NORMAL);
     assert_int_equal(f->sp.plan.off_position, -1);
@@ -358,7 +358,7 @@ static void test_lambert_directional_no_position(void **state)
     assert_true(f->sp.st.light_evals[SR_LIGHT_DIRECTIONAL] == f->sp.st.pixels_lit);
     assert_true(f->sp.st.specular_evals == 0); /* Lambert has no specular term */
     ts_fx_build(&(ts_fx_config){.lights = TS_FX_POINT, .model = &sr_lighting_lambert, .shading = SR_SHADING_PHONG},
-                &f->mesh, &s);
+                f->mesh, &s);
     render(f, &s, &f->sp);
     assert_int_equal(f->sp.plan.varyings, SR_VARYING_NORMAL | SR_VARYING_POSITION);
     assert_true(f->sp.st.varyings_interpolated == 6 * f->sp.st.fragments_shaded);
@@ -373,7 +373,7 @@ static void test_specular_needs_both_colours(void **state)
         ts_fx_scene s;
         ts_fx_build(&(ts_fx_config){.lights = TS_FX_POINT, .mat_specular = both & 1, .light_specular = both >> 1,
                                     .shading = SR_SHADING_PHONG},
-                    &f->mesh, &s);
+                    f->mesh, &s);
         render(f, &s, &f->sp);
         uint64_t expected = both == 3 ? f->sp.st.pixels_lit : 0;
         assert_true(f->sp.st.specular_evals == expected);
@@ -387,7 +387,7 @@ static void test_attenuation_identity_is_skipped(void **state)
 {
     fixture *f = *state;
     ts_fx_scene s;
-    ts_fx_build(&(ts_fx_config){.lights = TS_FX_POINT, .shading = SR_SHADING_PHONG}, &f->mesh, &s);
+    ts_fx_build(&(ts_fx_config){.lights = TS_FX_POINT, .shading = SR_SHADING_PHONG}, f->mesh, &s);
     render(f, &s, &f->ge); /* the reference: attenuation off */
     const float ks[3][3] = {{0, 0, 0}, {1, 0, 0}, {0.6f, 0.15f, 0.05f}};
     for (int i = 0; i < 3; i++) {
@@ -410,7 +410,7 @@ static void test_spot_180_is_a_point_light(void **state)
     ts_fx_scene s;
     ts_fx_build(&(ts_fx_config){.lights = TS_FX_POINT, .mat_specular = true, .light_specular = true,
                                 .shading = SR_SHADING_PHONG},
-                &f->mesh, &s);
+                f->mesh, &s);
     s.lights[0].spot_cutoff = 30.0f; /* ignored by a point light */
     render(f, &s, &f->ge);
     assert_true(f->ge.st.spot_tests == 0);
@@ -434,7 +434,7 @@ static void test_orthographic_no_perspective(void **state)
         ts_fx_scene s;
         ts_fx_build(&(ts_fx_config){.lights = TS_FX_POINT, .ortho = true, .local_viewer = true, .mat_specular = true,
                                     .light_specular = true, .shading = modes[mi]},
-                    &f->mesh, &s);
+                    f->mesh, &s);
         render(f, &s, &f->sp);
         assert_true(f->sp.plan.orthographic);
         assert_int_equal(f->sp.plan.effects & (SR_EFFECT_PERSPECTIVE | SR_EFFECT_VIEW_VECTOR), 0);
@@ -456,7 +456,7 @@ static void test_ambient_only_no_lighting(void **state)
         ts_fx_scene s;
         ts_fx_build(&(ts_fx_config){.lights = TS_FX_AMBIENT, .emission = true, .global_ambient = true,
                                     .mat_specular = true, .shading = lit[mi]},
-                    &f->mesh, &s);
+                    f->mesh, &s);
         render(f, &s, &f->sp);
         const sr_stats *st = &f->sp.st;
         assert_int_equal(st->variant, SR_VARIANT_CONSTANT);
@@ -486,7 +486,7 @@ static void test_threads_same_bytes_and_counts(void **state)
             ts_fx_scene s;
             ts_fx_build(&(ts_fx_config){.lights = TS_FX_MIXED, .mat_specular = true, .light_specular = true,
                                         .attenuation = true, .shading = modes[mi], .force_general = general},
-                        &f->mesh, &s);
+                        f->mesh, &s);
             sr_stats sa, sb;
             sr_framebuffer_clear(a, sr_v3(0, 0, 0));
             sr_framebuffer_clear(b, sr_v3(0, 0, 0));
@@ -505,7 +505,7 @@ static void test_threads_same_bytes_and_counts(void **state)
 static void dump(fixture *f, const ts_fx_config *c, char *buf, size_t n)
 {
     ts_fx_scene s;
-    ts_fx_build(c, &f->mesh, &s);
+    ts_fx_build(c, f->mesh, &s);
     sr_plan p;
     assert_int_equal(sr_plan_derive(f->ctx, &s.scene, &s.draw, &p), SR_OK);
     int len = sr_plan_dump(&p, buf, n);
@@ -580,7 +580,7 @@ static void test_plan_derive(void **state)
 {
     fixture *f = *state;
     ts_fx_scene s;
-    ts_fx_build(&(ts_fx_config){.lights = TS_FX_SPOT, .shading = SR_SHADING_PHONG}, &f->mesh, &s);
+    ts_fx_build(&(ts_fx_config){.lights = TS_FX_SPOT, .shading = SR_SHADING_PHONG}, f->mesh, &s);
     sr_plan p;
     assert_int_equal(sr_plan_derive(NULL, &s.scene, &s.draw, &p), SR_ERR_NULL);
     assert_int_equal(sr_plan_derive(f->ctx, &s.scene, &s.draw, NULL), SR_ERR_NULL);
@@ -604,7 +604,7 @@ static void test_plan_derive(void **state)
     assert_int_equal(p.lights_by_kind[SR_LIGHT_SPOT], 1);
     assert_int_equal(p.effects & (SR_EFFECT_SPOT | SR_EFFECT_LIGHTING), 0);
     /* the derived plan is the one the draw runs */
-    ts_fx_build(&(ts_fx_config){.lights = TS_FX_MIXED, .shading = SR_SHADING_GOURAUD}, &f->mesh, &s);
+    ts_fx_build(&(ts_fx_config){.lights = TS_FX_MIXED, .shading = SR_SHADING_GOURAUD}, f->mesh, &s);
     assert_int_equal(sr_plan_derive(f->ctx, &s.scene, &s.draw, &p), SR_OK);
     render(f, &s, &f->sp);
     assert_int_equal(f->sp.st.variant, p.variant);

@@ -1,66 +1,21 @@
 /* effects_scenes.c: see effects_scenes.h. */
-#include <math.h>
-#include <stdlib.h>
 #include <string.h>
 #include "effects_scenes.h"
 
-sr_mesh ts_fx_sphere(int stacks, int slices)
+sr_mesh *ts_fx_sphere(sr_context *ctx, int stacks, int slices)
 {
-    sr_mesh m;
-    memset(&m, 0, sizeof m);
-    int nv = (stacks + 1) * (slices + 1), nt = 2 * slices * (stacks - 1);
-    m.vertex_count = nv;
-    m.positions = malloc((size_t)nv * sizeof *m.positions);
-    m.normals = malloc((size_t)nv * sizeof *m.normals);
-    m.colors = malloc((size_t)nv * sizeof *m.colors);
-    m.uvs = malloc((size_t)nv * sizeof *m.uvs);
-    m.tangents = malloc((size_t)nv * sizeof *m.tangents);
-    m.indices = malloc((size_t)nt * 3 * sizeof *m.indices);
-    if (!m.positions || !m.normals || !m.colors || !m.uvs || !m.tangents || !m.indices) {
-        ts_fx_sphere_free(&m);
-        return m;
+    sr_mesh *m = NULL;
+    if (sr_mesh_uv_sphere(ctx, 1.0f, stacks, slices, &m) != SR_OK) return NULL;
+    if (sr_mesh_enable(m, SR_MESH_COLORS) != SR_OK) {
+        sr_mesh_destroy(m);
+        return NULL;
     }
-    const float pi = 3.14159265358979f;
-    for (int i = 0; i <= stacks; i++) {
-        float theta = pi * (float)i / (float)stacks; /* from the +y pole */
-        for (int j = 0; j <= slices; j++) {
-            float phi = 2.0f * pi * (float)j / (float)slices; /* 0 faces +z, grows towards +x */
-            int v = i * (slices + 1) + j;
-            sr_vec3 p = sr_v3(sinf(theta) * sinf(phi), cosf(theta), sinf(theta) * cosf(phi));
-            m.positions[v] = p;
-            m.normals[v] = p;
-            m.colors[v] = sr_v4(0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.5f - 0.4f * p.z, 1.0f);
-            m.uvs[v] = sr_v2((float)j / (float)slices, (float)i / (float)stacks);
-            m.tangents[v] = sr_v4(cosf(phi), 0.0f, -sinf(phi), 1.0f);
-        }
+    /* a colour that varies over the sphere, for the unlit mode */
+    for (int i = 0; i < m->vertex_count; i++) {
+        sr_vec3 p = m->positions[i];
+        m->colors[i] = sr_v4(0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.5f - 0.4f * p.z, 1.0f);
     }
-    int t = 0;
-    for (int i = 0; i < stacks; i++)
-        for (int j = 0; j < slices; j++) {
-            uint32_t a = (uint32_t)(i * (slices + 1) + j), b = a + (uint32_t)(slices + 1), c = b + 1, d = a + 1;
-            /* a top-left, b below it, c bottom-right, d top-right (seen from outside) */
-            if (i != 0) {
-                m.indices[3 * t] = a, m.indices[3 * t + 1] = c, m.indices[3 * t + 2] = d;
-                t++;
-            }
-            if (i != stacks - 1) {
-                m.indices[3 * t] = a, m.indices[3 * t + 1] = b, m.indices[3 * t + 2] = c;
-                t++;
-            }
-        }
-    m.triangle_count = t;
     return m;
-}
-
-void ts_fx_sphere_free(sr_mesh *m)
-{
-    free(m->positions);
-    free(m->normals);
-    free(m->colors);
-    free(m->uvs);
-    free(m->tangents);
-    free(m->indices);
-    memset(m, 0, sizeof *m);
 }
 
 static sr_light directional(sr_vec3 dir, sr_vec3 color)

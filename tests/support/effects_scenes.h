@@ -5,12 +5,9 @@
 #define SOFTRAST_TEST_EFFECTS_SCENES_H
 #include "softrast.h"
 
-/* A UV sphere of radius 1 at the origin with unit normals, colours, uvs and
- * east tangents (w = +1), counter-clockwise from outside, no degenerate pole
- * triangles: (stacks+1)(slices+1) vertices, 2 slices (stacks-1) triangles.
- * Arrays come from malloc; free with ts_fx_sphere_free. */
-sr_mesh ts_fx_sphere(int stacks, int slices);
-void ts_fx_sphere_free(sr_mesh *m);
+/* sr_mesh_uv_sphere of radius 1 with a colour array added (varying over
+ * the sphere, for the unlit mode); NULL on failure. sr_mesh_destroy it. */
+sr_mesh *ts_fx_sphere(sr_context *ctx, int stacks, int slices);
 
 typedef enum ts_fx_lights {
     TS_FX_NONE = 0,    /* no light */
