@@ -242,7 +242,9 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
     sh->lights = s.lights;
     sh->light_count = s.light_count;
     sh->light_index = s.light_index;
-    sh->local_viewer = local_viewer;
+    /* V = -P/|P| costs a normalisation per point: only when something reads
+     * it (gl_terms reads it for specular only; a model through its needs) */
+    sh->local_viewer = local_viewer && (needs_view || general);
     sh->shininess = m->shininess;
     sh->pow_int = (m->shininess == floorf(m->shininess) && m->shininess <= 65536.0f) ? (int)m->shininess : -1;
     *out = s;

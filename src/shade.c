@@ -104,8 +104,8 @@ sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3
             } else {
                 t = gl_terms(sh, l, &s, N, V);
             }
-        } else {
-            s.n_dot_l = sr_vec3_dot(N, s.L);
+        } else if (trace) {
+            s.n_dot_l = sr_vec3_dot(N, s.L); /* for the report only */
         }
         float k = s.attenuation * s.spot;
         sr_vec3 amb = sr_vec3_scale(l->ambient_term, k);
