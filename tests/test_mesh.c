@@ -599,6 +599,20 @@ static void test_degenerate_and_cancelling(void **state)
     }
     sr_mesh_destroy(m);
 
+    /* nearly back to back (folded to within 1e-7 rad): the sum is tiny but
+     * not zero, and its direction (+x here) is noise; the cancel threshold
+     * must catch it and fall back to each corner's own face */
+    assert_int_equal(sr_mesh_create(ctx, &m), SR_OK);
+    sr_vec3 fold[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 1e-7f}};
+    assert_int_equal(sr_mesh_add_positions(m, fold, 4), SR_OK);
+    assert_int_equal(sr_mesh_add_triangle(m, 0, 1, 2), SR_OK);
+    assert_int_equal(sr_mesh_add_triangle(m, 0, 2, 3), SR_OK);
+    assert_int_equal(sr_mesh_compute_normals(m, &(sr_normals_desc){.weighting = SR_NORMALS_UNWEIGHTED}), SR_OK);
+    assert_int_equal(m->vertex_count, 6); /* the two shared points split */
+    for (int c = 0; c < 6; c++)
+        assert_true(sr_vec3_dot(m->normals[m->indices[c]], sr_mesh_face_normal(m, c / 3)) > 0.999f);
+    sr_mesh_destroy(m);
+
     /* bad arguments */
     assert_int_equal(sr_mesh_compute_normals(NULL, NULL), SR_ERR_NULL);
     assert_int_equal(sr_mesh_create(ctx, &m), SR_OK);
