@@ -55,10 +55,15 @@ void sr_framebuffer_clear(sr_framebuffer *fb, sr_vec3 color)
     float r = sr__sat(color.x), g = sr__sat(color.y), b = sr__sat(color.z);
     size_t n = (size_t)fb->width * (size_t)fb->height;
     uint8_t px[4] = {sr__unorm8(r), sr__unorm8(g), sr__unorm8(b), 255};
-    uint32_t word;
-    memcpy(&word, px, 4);
-    uint32_t *p32 = (uint32_t *)(void *)fb->rgba8;
-    for (size_t i = 0; i < n; i++) p32[i] = word;
+    /* one row by hand, the rest by memcpy (the library's fastest copy);
+     * a grey clear is a plain memset */
+    size_t row = (size_t)fb->width * 4;
+    if (px[0] == px[1] && px[1] == px[2] && px[2] == 255) {
+        memset(fb->rgba8, 255, n * 4);
+    } else {
+        for (size_t i = 0; i < (size_t)fb->width; i++) memcpy(fb->rgba8 + 4 * i, px, 4);
+        for (int y = 1; y < fb->height; y++) memcpy(fb->rgba8 + (size_t)y * row, fb->rgba8, row);
+    }
     /* 0.0f is all-zero bits: the far plane of reversed depth */
     memset(fb->depth, 0, n * sizeof(float));
     if (fb->color)

@@ -20,13 +20,18 @@
 #include <string.h>
 #include "pipeline.h"
 #include "vertex.h"
+#if defined(__SSE2__) && !defined(SR_NO_SIMD)
+#include <emmintrin.h>
+#define SR__SIMD 1
+#endif
 
 enum {
     RF_CONSTANT = 1,    /* one colour for the triangle */
     RF_COLOR = 2,       /* interpolated RGB at var[off_color] */
     RF_PHONG = 4,       /* per-pixel lighting */
     RF_PERSPECTIVE = 8, /* perspective-correct varyings */
-    RF_PROBE = 16       /* report to rs->probe (one pixel only) */
+    RF_PROBE = 16,      /* report to rs->probe (one pixel only) */
+    RF_SIMD = 32        /* the 4-wide span loop (specialised variants) */
 };
 
 /* Phong: renormalise the interpolated normal (unless the knob says not to),
@@ -141,6 +146,110 @@ static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
     return true;
 }
 
+#ifdef SR__SIMD
+/* The constant and colour variants, four pixels at a time with SSE2, all
+ * rows of the triangle in one call so the broadcasts happen once. Every lane
+ * computes exactly the scalar loop's expressions in the same order (SSE
+ * arithmetic is the same IEEE single precision; max/min with the constant as
+ * second operand map NaN to it just like `x > lo ? x : lo`), so the bytes
+ * are those of the scalar path: test_raster compares the two, image for
+ * image. Returns the number of fragments that passed the depth test. */
+SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0, int x1, int y1, bool always,
+                              bool lequal, bool dwrite, uint64_t *tested_out, const unsigned F)
+{
+    const __m128 half = _mm_set1_ps(0.5f), ox = _mm_set1_ps(tri->ox), zx = _mm_set1_ps(tri->zx);
+    const __m128 qx = _mm_set1_ps(tri->qx), m1x = _mm_set1_ps(tri->m1x), m2x = _mm_set1_ps(tri->m2x);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), s255 = _mm_set1_ps(255.0f);
+    __m128 v0[3], d1[3], d2[3], flat[3];
+    for (int k = 0; k < 3; k++) {
+        v0[k] = _mm_set1_ps(tri->v0[k]);
+        d1[k] = _mm_set1_ps(tri->d1[k]);
+        d2[k] = _mm_set1_ps(tri->d2[k]);
+    }
+    flat[0] = _mm_set1_ps(tri->flat_color.x);
+    flat[1] = _mm_set1_ps(tri->flat_color.y);
+    flat[2] = _mm_set1_ps(tri->flat_color.z);
+    const __m128i alpha = _mm_set1_epi32((int)0xff000000u), iota = _mm_set_epi32(3, 2, 1, 0);
+    const size_t width = (size_t)fb->width;
+    uint64_t passed = 0, tested = 0;
+    for (int y = y0; y <= y1; y++) {
+        int xa = x0, xb = x1;
+        if (!row_span(tri, y, &xa, &xb)) continue;
+        tested += (uint64_t)(xb - xa + 1);
+        const float dy = ((float)y + 0.5f) - tri->oy;
+        const __m128 zr = _mm_set1_ps(tri->z0 + tri->zy * dy), qr = _mm_set1_ps(tri->q0 + tri->qy * dy);
+        const __m128 m1r = _mm_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm_set1_ps(tri->m20 + tri->m2y * dy);
+        float *restrict depth = fb->depth + (size_t)y * width;
+        uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
+        const __m128i end = _mm_set1_epi32(xb + 1);
+        for (int x = xa; x <= xb; x += 4) {
+            /* lanes past the span's end are masked out and never stored */
+            const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), iota);
+            const __m128 inside = _mm_castsi128_ps(_mm_cmplt_epi32(xi, end));
+            const int n = xb - x + 1 < 4 ? xb - x + 1 : 4;
+            float tmpd[4] = {0, 0, 0, 0};
+            if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
+            const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
+            const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(xi), half), ox);
+            const __m128 z = _mm_add_ps(zr, _mm_mul_ps(zx, dx));
+            __m128 pass = inside;
+            if (!always) {
+                __m128 t = _mm_cmpgt_ps(z, stored);
+                if (lequal) t = _mm_or_ps(t, _mm_cmpeq_ps(z, stored));
+                pass = _mm_and_ps(pass, t);
+            }
+            const int mask = _mm_movemask_ps(pass);
+            if (!mask) continue;
+            passed += (uint64_t)((0x4332322132212110u >> (mask * 4)) & 15u); /* popcount of 4 bits */
+            if (dwrite) {
+                const __m128 nd = _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, stored));
+                if (n == 4) {
+                    _mm_storeu_ps(depth + x, nd);
+                } else {
+                    _mm_storeu_ps(tmpd, nd);
+                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
+                }
+            }
+            __m128 c[3];
+            if (F & RF_CONSTANT) {
+                c[0] = flat[0], c[1] = flat[1], c[2] = flat[2];
+            } else {
+                __m128 b1 = _mm_add_ps(m1r, _mm_mul_ps(m1x, dx)), b2 = _mm_add_ps(m2r, _mm_mul_ps(m2x, dx));
+                if (F & RF_PERSPECTIVE) {
+                    const __m128 r = _mm_div_ps(one, _mm_add_ps(qr, _mm_mul_ps(qx, dx)));
+                    b1 = _mm_mul_ps(b1, r);
+                    b2 = _mm_mul_ps(b2, r);
+                }
+                for (int k = 0; k < 3; k++)
+                    c[k] = _mm_add_ps(_mm_add_ps(v0[k], _mm_mul_ps(b1, d1[k])), _mm_mul_ps(b2, d2[k]));
+            }
+            __m128i q[3];
+            for (int k = 0; k < 3; k++) {
+                const __m128 v = _mm_mul_ps(_mm_min_ps(_mm_max_ps(c[k], zero), one), s255);
+                const __m128i t = _mm_cvttps_epi32(_mm_add_ps(v, half));
+                q[k] = _mm_and_si128(t, _mm_castps_si128(_mm_cmpge_ps(v, half)));
+            }
+            const __m128i px =
+                _mm_or_si128(_mm_or_si128(q[0], _mm_slli_epi32(q[1], 8)), _mm_or_si128(_mm_slli_epi32(q[2], 16), alpha));
+            const __m128i pm = _mm_castps_si128(pass);
+            uint8_t *dst = rgba + (size_t)x * 4;
+            uint8_t tmpc[16] = {0};
+            if (n < 4) memcpy(tmpc, dst, (size_t)n * 4);
+            const __m128i old = _mm_loadu_si128((const __m128i *)(const void *)(n == 4 ? dst : tmpc));
+            const __m128i out = _mm_or_si128(_mm_and_si128(pm, px), _mm_andnot_si128(pm, old));
+            if (n == 4) {
+                _mm_storeu_si128((__m128i *)(void *)dst, out);
+            } else {
+                _mm_storeu_si128((__m128i *)(void *)tmpc, out);
+                memcpy(dst, tmpc, (size_t)n * 4);
+            }
+        }
+    }
+    *tested_out += tested;
+    return passed;
+}
+#endif
+
 SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
                             sr__raster_counts *counts, const unsigned F)
 {
@@ -166,6 +275,12 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     }
     const size_t width = (size_t)fb->width;
     uint64_t tested = 0, passed = 0;
+#ifdef SR__SIMD
+    if ((F & RF_SIMD) && !fb->color) {
+        passed = rows_simd(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
+        y1 = y0 - 1; /* done: skip the scalar rows */
+    }
+#endif
     for (int y = y0; y <= y1; y++) {
         int xa = x0, xb = x1;
         if (!row_span(tri, y, &xa, &xb)) continue;
@@ -246,17 +361,17 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
 static void raster_constant(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                             sr__raster_counts *k)
 {
-    raster_impl(rs, t, a, b, c, d, k, RF_CONSTANT);
+    raster_impl(rs, t, a, b, c, d, k, RF_CONSTANT | RF_SIMD);
 }
 static void raster_color_affine(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                                 sr__raster_counts *k)
 {
-    raster_impl(rs, t, a, b, c, d, k, RF_COLOR);
+    raster_impl(rs, t, a, b, c, d, k, RF_COLOR | RF_SIMD);
 }
 static void raster_color_persp(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                                sr__raster_counts *k)
 {
-    raster_impl(rs, t, a, b, c, d, k, RF_COLOR | RF_PERSPECTIVE);
+    raster_impl(rs, t, a, b, c, d, k, RF_COLOR | RF_PERSPECTIVE | RF_SIMD);
 }
 static void raster_phong(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                          sr__raster_counts *k)

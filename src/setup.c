@@ -19,11 +19,12 @@
 static int64_t snap(float v, int bits)
 {
     float s = v * (float)(1 << bits);
-    s = roundf(s);
     /* NaN-safe clamp before the conversion (out of range is UB) */
     if (!(s > -SR__SNAP_LIMIT)) s = -SR__SNAP_LIMIT;
     if (!(s < SR__SNAP_LIMIT)) s = SR__SNAP_LIMIT;
-    return (int64_t)s;
+    /* roundf(s) (halves away from zero) without the libm call: s +- 0.5 is
+     * exact in double, and the conversion truncates towards zero */
+    return (int64_t)((double)s + (s >= 0.0f ? 0.5 : -0.5));
 }
 
 static int64_t floor_div(int64_t a, int64_t b) /* b > 0 */

@@ -409,6 +409,75 @@ static void test_thread_count_invariance(void **state)
     free(ref);
 }
 
+/* The specialised variants (4-wide SIMD span loop where the CPU has it)
+ * against the general variant (scalar, decisions at run time): the same
+ * colour and depth bytes for random overlapping triangles, in every depth
+ * function, perspective and affine, interpolated and constant colour, and
+ * spans of every length modulo 4. No float target, so the SIMD path runs. */
+static void test_specialised_equals_general(void **state)
+{
+    (void)state;
+    enum { W = 97, H = 61, NV = 90 };
+    sr_vec3 pos[NV], nrm[NV];
+    sr_vec4 col[NV];
+    uint32_t idx[NV];
+    unsigned seed = 777;
+    for (int i = 0; i < NV; i++) {
+        float r[6];
+        for (int k = 0; k < 6; k++) {
+            seed = seed * 1103515245u + 12345u;
+            r[k] = (float)(seed >> 8) / 16777216.0f;
+        }
+        pos[i] = sr_v3(r[0] * 3 - 1.5f, r[1] * 3 - 1.5f, -1.5f - r[2] * 3);
+        nrm[i] = sr_vec3_normalize(sr_v3(r[3] - 0.5f, r[4] - 0.5f, 1));
+        /* colours beyond [0, 1] exercise the clamps */
+        col[i] = sr_v4(r[3] * 1.4f - 0.2f, r[4], r[5] * 1.2f, 1);
+        idx[i] = (uint32_t)i;
+    }
+    sr_mesh m = ts_mesh(NV, pos, nrm, col, NV / 3, idx);
+    /* the same geometry in other colours, drawn second: equal depths, so
+     * LESS and LEQUAL differ */
+    sr_vec4 col2[NV];
+    for (int i = 0; i < NV; i++) col2[i] = sr_v4(col[i].z, col[i].x, 0.5f, 1);
+    sr_mesh m2 = ts_mesh(NV, pos, nrm, col2, NV / 3, idx);
+    sr_context *ctx = ts_context();
+    sr_framebuffer *a = NULL, *b = NULL;
+    assert_int_equal(sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = W, .height = H}, &a), SR_OK);
+    assert_int_equal(sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = W, .height = H}, &b), SR_OK);
+    sr_light light = {.kind = SR_LIGHT_DIRECTIONAL, .direction = {0.3f, -0.2f, -1}, .diffuse = {1, 1, 1}};
+    sr_material mat = {.ambient = {0.2f, 0.2f, 0.2f}, .diffuse = {0.9f, 0.5f, 0.3f}};
+    for (int proj = 0; proj < 2; proj++)
+        for (int mode = 0; mode < 3; mode++)
+            for (int df = 0; df < 3; df++)
+                for (int interp = 0; interp < 2; interp++) {
+                    sr_scene scene = {.projection = proj ? sr_mat4_ortho(-2, 2, -1.5f, 1.5f, 1, 6)
+                                                         : sr_mat4_perspective(1.0f, (float)W / H, 0.5f, 10),
+                                      .lights = &light, .light_count = 1};
+                    sr_shading sh = mode == 0 ? SR_SHADING_UNLIT : mode == 1 ? SR_SHADING_GOURAUD : SR_SHADING_FLAT;
+                    sr_draw_desc d = {.mesh = &m, .material = &mat, .shading = sh, .cull = SR_CULL_NONE,
+                                      .depth_func = (sr_depth_func)df, .interp = (sr_interp)interp};
+                    sr_framebuffer_clear(a, sr_v3(0.1f, 0.2f, 0.3f));
+                    sr_framebuffer_clear(b, sr_v3(0.1f, 0.2f, 0.3f));
+                    sr_stats sa, sb;
+                    sr_draw_desc d2 = d;
+                    d2.mesh = &m2;
+                    assert_int_equal(sr_draw(ctx, a, &scene, &d, &sa), SR_OK);
+                    assert_int_equal(sr_draw(ctx, a, &scene, &d2, NULL), SR_OK);
+                    d.force_general = d2.force_general = true;
+                    assert_int_equal(sr_draw(ctx, b, &scene, &d, &sb), SR_OK);
+                    assert_int_equal(sr_draw(ctx, b, &scene, &d2, NULL), SR_OK);
+                    assert_int_equal(sb.variant, SR_VARIANT_GENERAL);
+                    assert_true(sa.variant != SR_VARIANT_GENERAL);
+                    assert_memory_equal(a->rgba8, b->rgba8, W * H * 4);
+                    assert_memory_equal(a->depth, b->depth, W * H * sizeof(float));
+                    assert_int_equal(sa.fragments_passed, sb.fragments_passed);
+                    assert_true(sa.fragments_passed > 500);
+                }
+    sr_framebuffer_destroy(a);
+    sr_framebuffer_destroy(b);
+    sr_context_destroy(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -420,6 +489,7 @@ int main(void)
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_perspective_correct_interpolation),
         cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_specialised_equals_general),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
