@@ -5,8 +5,10 @@
  * lighting model reads, which varyings the fragments need, whether
  * perspective correction is needed, and which specialised raster variant
  * runs. Everything the plan excludes is not computed; the counters in
- * sr_stats show it, and forcing the general path (sr_draw_desc.force_general)
- * gives the same bytes. docs/effects.md explains each rule.
+ * sr_stats show it. Forcing the general path (sr_draw_desc.force_general)
+ * computes everything the plan could skip, with values that give exactly
+ * the skipped result, and gives the same bytes. docs/effects.md explains
+ * each rule.
  */
 #ifndef SOFTRAST_PLAN_H
 #define SOFTRAST_PLAN_H
@@ -58,8 +60,10 @@ typedef struct sr_plan {
     unsigned varyings;             /* SR_VARYING_* */
     int varying_floats;            /* floats interpolated per fragment */
     int off_color, off_normal, off_position, off_tangent, off_uv; /* -1: absent */
-    int light_count;               /* lights that can contribute (enabled,
-                                      some non-zero term) */
+    int light_count;               /* lights the shader loops over: those
+                                      that can contribute (enabled, some
+                                      non-zero term); on the general path
+                                      every enabled light */
     /* enabled lights by kind: */
     int lights_by_kind[SR_LIGHT_KIND_COUNT];
     int lights_evaluated;          /* lights whose model terms can be non-zero */

@@ -140,8 +140,13 @@ typedef struct sr_draw_desc {
     bool clamp_vertex_colors; /* Gouraud: clamp vertex colours to [0,1]
                                  before interpolation (GL 2.14.6); default
                                  off: interpolate unclamped, clamp per pixel */
-    bool force_general;       /* run the general path even where a
-                                 specialised one exists (same result) */
+    bool force_general;       /* run the general path: the general raster
+                                 loop, and skip nothing the plan could skip
+                                 (every light evaluated with its specular
+                                 term, attenuation and cone test for every
+                                 positional light, every varying). Same
+                                 bytes; only time and counters differ
+                                 (docs/effects.md) */
     const sr_probe *probe;    /* when set, the draw touches ONLY pixel
                                  (probe->x, probe->y) and reports every
                                  triangle covering it. Because each pixel is a
@@ -171,7 +176,7 @@ typedef struct sr_stats {
     uint64_t pixels_lit;        /* Phong: lighting evaluations per pixel */
     /* lighting work (the plan's skipping made visible) */
     uint64_t light_evals[SR_LIGHT_KIND_COUNT]; /* model evals, by light kind */
-    uint64_t specular_evals;    /* evals that computed a specular term */
+    uint64_t specular_evals;    /* light evals that asked for the specular term */
     uint64_t attenuation_evals; /* attenuation formulas evaluated */
     uint64_t spot_tests;        /* spot cone tests */
     uint64_t varyings_interpolated; /* floats interpolated per fragment, summed */

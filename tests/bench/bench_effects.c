@@ -3,11 +3,13 @@
  *
  * Starting from an ambient-only sphere, one effect is added per row (a
  * directional light, a point light, attenuation, a spot light, specular,
- * eight lights, Phong instead of Gouraud, then each lighting model). Each row
- * draws the same frame with both paths, interleaved (the order alternates
- * every repetition so neither path always runs on a warm cache), REPS times;
- * the medians and their ratio are reported. One thread: the machine is
- * shared, and the ratio is what the table is about.
+ * eight lights, Phong instead of Gouraud, then each lighting model), and two
+ * rows take an effect away again. Each row draws the same frame with both
+ * paths back to back (the order alternates every round so neither always
+ * runs second on a warm cache); the rows are measured round-robin, REPS
+ * rounds; the medians of the thread's CPU time and their ratio are
+ * reported. One thread: the machine is shared, and the ratio is what the
+ * table is about. The bench fails if the two paths' bytes ever differ.
  * Out: argv[1]/effects.csv and a markdown table on stdout.
  */
 #include <stdio.h>
@@ -17,9 +19,9 @@
 #include "softrast.h"
 #include "effects_scenes.h"
 
-enum { SIZE = 512, STACKS = 48, SLICES = 64, REPS = 9 };
+enum { SIZE = 512, STACKS = 48, SLICES = 64, REPS = 11 };
 /* a sample is the mean of a batch of frames lasting at least this long */
-#define BATCH_MS 25.0
+#define BATCH_MS 20.0
 
 /* CPU time of this thread: on a shared machine, the time the scheduler
  * gives other processes is not counted (the wall clock is kept too). */
@@ -127,6 +129,34 @@ static uint64_t evals(const sr_stats *s)
     return n;
 }
 
+typedef struct row_run {
+    sr_light lights[8];
+    sr_scene scene;
+    sr_material mat;
+    sr_draw_desc draw_s, draw_g;
+    int batch;
+    double ts[REPS], tg[REPS], ws[REPS], wg[REPS];
+    sr_stats ss, sg;
+    bool same;
+} row_run;
+
+/* One sample: the mean CPU and wall time of `batch` frames of one path. */
+static bool sample(sr_context *ctx, sr_framebuffer *f, row_run *rr, bool general, double *cpu, double *wall)
+{
+    *cpu = *wall = 0.0;
+    for (int b = 0; b < rr->batch; b++) {
+        sr_framebuffer_clear(f, sr_v3(0.05f, 0.1f, 0.15f));
+        double c0 = cpu_ms(), w0 = wall_ms();
+        sr_result res = sr_draw(ctx, f, &rr->scene, general ? &rr->draw_g : &rr->draw_s, general ? &rr->sg : &rr->ss);
+        *cpu += cpu_ms() - c0;
+        *wall += wall_ms() - w0;
+        if (res != SR_OK) return false;
+    }
+    *cpu /= rr->batch;
+    *wall /= rr->batch;
+    return true;
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "out/bench";
@@ -148,7 +178,8 @@ int main(int argc, char **argv)
         return 1;
     }
 
-    row rows[32];
+    enum { MAX_ROWS = 32 };
+    row rows[MAX_ROWS];
     int nrows = 0;
     rows[nrows++] = (row){"ambient only", 0, false, false, false, false, NULL, -1};
     rows[nrows++] = (row){"+ directional light", 1, false, false, false, false, NULL, 0};
@@ -161,84 +192,81 @@ int main(int argc, char **argv)
     rows[nrows++] = (row){"Phong instead of Gouraud", 8, true, true, true, true, NULL, 6};
     int model_count = 0;
     const sr_lighting_model *const *models = sr_lighting_models(&model_count);
-    for (int i = 0; i < model_count && nrows < 30; i++)
+    for (int i = 0; i < model_count && nrows < MAX_ROWS - 2; i++)
         rows[nrows++] = (row){models[i]->name, 8, true, true, true, true, models[i], phong_row};
     /* where the specialised path has something to skip that the general
      * one computes: effects taken away from the Phong row */
     rows[nrows++] = (row){"Phong, 8 lights, no specular colour", 8, true, false, true, true, NULL, phong_row};
     rows[nrows++] = (row){"Phong, 8 lights, no attenuation", 8, false, true, true, true, NULL, phong_row};
 
-    fprintf(csv, "effect,shading,model,lights,variant,specialised_ms,change_from_base_ms,general_ms,general_over_specialised,"
-                 "light_evals_specialised,light_evals_general,varying_floats_specialised,varying_floats_general,"
-                 "specialised_wall_ms,general_wall_ms,frames_per_sample,same_bytes\n");
-    printf("\n## Cost per effect (%dx%d, uv sphere %dx%d, %d triangles, median of %d, CPU ms per frame, 1 thread)\n\n", SIZE, SIZE,
-           STACKS, SLICES, mesh->triangle_count, REPS);
+    static row_run runs[MAX_ROWS];
+    for (int ri = 0; ri < nrows; ri++) {
+        row_run *rr = &runs[ri];
+        build(&rows[ri], mesh, rr->lights, &rr->scene, &rr->mat, &rr->draw_s);
+        rr->draw_g = rr->draw_s;
+        rr->draw_g.force_general = true;
+        rr->same = true;
+        /* warm up, and size the batch from one frame */
+        rr->batch = 1;
+        double cpu, wall;
+        if (!sample(ctx, fa, rr, true, &cpu, &wall) || !sample(ctx, fa, rr, false, &cpu, &wall)) {
+            fprintf(stderr, "bench_effects: %s: %s\n", rows[ri].effect, sr_context_errmsg(ctx));
+            return 1;
+        }
+        rr->batch = cpu > 0.0 && cpu < BATCH_MS ? (int)(BATCH_MS / cpu) + 1 : 1;
+    }
+    /* Round-robin: every round measures every row, both paths back to back
+     * in alternating order, so a burst of load elsewhere on the machine
+     * spreads over all rows instead of spoiling one. */
+    for (int rep = 0; rep < REPS; rep++)
+        for (int ri = 0; ri < nrows; ri++) {
+            row_run *rr = &runs[ri];
+            for (int pass = 0; pass < 2; pass++) {
+                bool general = (pass == 0) == (rep % 2 != 0);
+                double cpu, wall;
+                if (!sample(ctx, general ? fb : fa, rr, general, &cpu, &wall)) {
+                    fprintf(stderr, "bench_effects: %s: %s\n", rows[ri].effect, sr_context_errmsg(ctx));
+                    return 1;
+                }
+                (general ? rr->tg : rr->ts)[rep] = cpu;
+                (general ? rr->wg : rr->ws)[rep] = wall;
+            }
+            rr->same = rr->same && memcmp(fa->rgba8, fb->rgba8, (size_t)SIZE * SIZE * 4) == 0;
+        }
+
+    fprintf(csv, "effect,shading,model,lights,variant,specialised_ms,change_from_base_ms,general_ms,"
+                 "general_over_specialised,light_evals_specialised,light_evals_general,"
+                 "varying_floats_specialised,varying_floats_general,specialised_wall_ms,general_wall_ms,"
+                 "frames_per_sample,same_bytes\n");
+    printf("\n## Cost per effect (%dx%d, uv sphere %dx%d, %d triangles; CPU ms per frame, median of %d "
+           "round-robin samples, 1 thread)\n\n",
+           SIZE, SIZE, STACKS, SLICES, mesh->triangle_count, REPS);
     printf("| effect | shading | variant | lights | varying floats (spec. / gen.) | specialised ms | "
            "change from its base row | general ms | general / specialised | light evals (spec. / gen.) | "
            "same bytes |\n");
     printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
     int mismatches = 0;
-    double spec_ms[32];
+    double spec_ms[MAX_ROWS];
     for (int ri = 0; ri < nrows; ri++) {
         const row *r = &rows[ri];
-        sr_light lights[8];
-        sr_scene scene;
-        sr_material mat;
-        sr_draw_desc draw_s, draw_g;
-        build(r, mesh, lights, &scene, &mat, &draw_s);
-        draw_g = draw_s;
-        draw_g.force_general = true;
-        double ts[REPS], tg[REPS], ws[REPS], wg[REPS];
-        sr_stats ss, sg;
-        int batch = 1;
-        for (int rep = -1; rep < REPS; rep++) { /* rep -1 warms up and sizes the batch */
-            for (int pass = 0; pass < 2; pass++) {
-                bool general = (pass == 0) == (rep % 2 != 0);
-                sr_framebuffer *f = general ? fb : fa;
-                double cpu = 0.0, wall = 0.0;
-                for (int b = 0; b < batch; b++) {
-                    sr_framebuffer_clear(f, sr_v3(0.05f, 0.1f, 0.15f));
-                    double c0 = cpu_ms(), w0 = wall_ms();
-                    sr_result res = sr_draw(ctx, f, &scene, general ? &draw_g : &draw_s, general ? &sg : &ss);
-                    cpu += cpu_ms() - c0;
-                    wall += wall_ms() - w0;
-                    if (res != SR_OK) {
-                        fprintf(stderr, "bench_effects: %s: %s\n", r->effect, sr_context_errmsg(ctx));
-                        return 1;
-                    }
-                }
-                if (rep >= 0) {
-                    (general ? tg : ts)[rep] = cpu / batch;
-                    (general ? wg : ws)[rep] = wall / batch;
-                }
-            }
-            if (rep < 0) {
-                double one = cpu_ms();
-                sr_framebuffer_clear(fa, sr_v3(0, 0, 0));
-                sr_draw(ctx, fa, &scene, &draw_s, NULL);
-                one = cpu_ms() - one;
-                batch = one > 0.0 && one < BATCH_MS ? (int)(BATCH_MS / one) + 1 : 1;
-            }
-        }
-        bool same = memcmp(fa->rgba8, fb->rgba8, (size_t)SIZE * SIZE * 4) == 0;
-        if (!same) mismatches++;
+        row_run *rr = &runs[ri];
+        if (!rr->same) mismatches++;
         sr_plan plan, plan_g;
-        sr_plan_derive(ctx, &scene, &draw_s, &plan);
-        sr_plan_derive(ctx, &scene, &draw_g, &plan_g);
-        double ms = median(ts, REPS), mg = median(tg, REPS);
-        double wall_s = median(ws, REPS), wall_g = median(wg, REPS);
+        sr_plan_derive(ctx, &rr->scene, &rr->draw_s, &plan);
+        sr_plan_derive(ctx, &rr->scene, &rr->draw_g, &plan_g);
+        double ms = median(rr->ts, REPS), mg = median(rr->tg, REPS);
+        double wall_s = median(rr->ws, REPS), wall_g = median(rr->wg, REPS);
         spec_ms[ri] = ms;
         double delta = r->base >= 0 ? ms - spec_ms[r->base] : 0.0;
         const char *model = r->model ? r->model->name : "gl";
         const char *shading = r->phong ? "phong" : "gouraud";
+        unsigned long long es = (unsigned long long)evals(&rr->ss), eg = (unsigned long long)evals(&rr->sg);
         fprintf(csv, "\"%s\",%s,%s,%d,%s,%.3f,%.3f,%.3f,%.3f,%llu,%llu,%d,%d,%.3f,%.3f,%d,%s\n", r->effect, shading,
-                model, scene.light_count, sr_variant_name(ss.variant), ms, delta, mg, mg / ms,
-                (unsigned long long)evals(&ss), (unsigned long long)evals(&sg), plan.varying_floats,
-                plan_g.varying_floats, wall_s, wall_g, batch, same ? "yes" : "no");
+                model, rr->scene.light_count, sr_variant_name(rr->ss.variant), ms, delta, mg, mg / ms, es, eg,
+                plan.varying_floats, plan_g.varying_floats, wall_s, wall_g, rr->batch, rr->same ? "yes" : "no");
         printf("| %s | %s | %s | %d | %d / %d | %.2f | %+.2f | %.2f | %.2f | %llu / %llu | %s |\n", r->effect,
-               shading, sr_variant_name(ss.variant), scene.light_count, plan.varying_floats, plan_g.varying_floats,
-               ms, delta, mg, mg / ms, (unsigned long long)evals(&ss), (unsigned long long)evals(&sg),
-               same ? "yes" : "NO");
+               shading, sr_variant_name(rr->ss.variant), rr->scene.light_count, plan.varying_floats,
+               plan_g.varying_floats, ms, delta, mg, mg / ms, es, eg, rr->same ? "yes" : "NO");
     }
     fclose(csv);
     printf("\nwrote %s\n", path);
