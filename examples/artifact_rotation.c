@@ -1,0 +1,63 @@
+/* artifact_rotation.c: interpolation-direction dependence (REFERENCE 4.1).
+ * The Gouraud-lit saddle quad (corner colours 1, 0, 1, 0) at 0, 30, 60 and
+ * 90 degrees: one row per method (scanline rows, scanline columns, triangles
+ * split along 0-2, along 1-3). The triangles look the same at every angle;
+ * the scanline interiors change as the quad turns.
+ *   build/examples/artifact_rotation [OUTDIR]   (default: out)
+ * Writes artifact_rotation.png and artifact_rotation.csv (centre colour per
+ * method, every 15 degrees from 0 to 180). */
+#include <stdio.h>
+#include <stdlib.h>
+#include "softrast.h"
+
+enum { P = 97, GAP = 4, COLS = 4 };
+
+int main(int argc, char **argv)
+{
+    const char *dir = argc > 1 ? argv[1] : "out";
+    sr_context *ctx;
+    sr_framebuffer *fb;
+    if (sr_context_create(NULL, &ctx) != SR_OK) return 1;
+    if (sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = P, .height = P}, &fb) != SR_OK) return 1;
+    const int iw = COLS * P + (COLS + 1) * GAP, ih = SR_METHOD_COUNT * P + (SR_METHOD_COUNT + 1) * GAP;
+    uint8_t *img = calloc((size_t)iw * (size_t)ih, 4);
+    if (!img) return 1;
+    for (int i = 0; i < iw * ih; i++) img[4 * i] = img[4 * i + 1] = img[4 * i + 2] = 40, img[4 * i + 3] = 255;
+    for (int m = 0; m < SR_METHOD_COUNT; m++)
+        for (int a = 0; a < COLS; a++) {
+            if (sr_artifact_saddle(ctx, fb, 30.0f * (float)a, (sr_interp_method)m) != SR_OK) {
+                fprintf(stderr, "artifact_rotation: %s\n", sr_context_errmsg(ctx));
+                return 1;
+            }
+            sr_artifact_blit(fb, img, iw, ih, GAP + a * (P + GAP), GAP + m * (P + GAP));
+        }
+    char path[1024];
+    snprintf(path, sizeof path, "%s/artifact_rotation.png", dir);
+    if (sr_image_write(ctx, path, iw, ih, 4, img) != SR_OK) {
+        fprintf(stderr, "artifact_rotation: %s\n", sr_context_errmsg(ctx));
+        return 1;
+    }
+    printf("%s\n", path);
+
+    float angles[13];
+    sr_saddle_row rows[13];
+    for (int i = 0; i < 13; i++) angles[i] = 15.0f * (float)i;
+    if (sr_artifact_saddle_centers(ctx, 65, angles, 13, rows) != SR_OK) return 1;
+    snprintf(path, sizeof path, "%s/artifact_rotation.csv", dir);
+    FILE *f = fopen(path, "w");
+    if (!f) return 1;
+    fprintf(f, "angle_deg");
+    for (int m = 0; m < SR_METHOD_COUNT; m++) fprintf(f, ",%s", sr_interp_method_name(m));
+    fprintf(f, "\n");
+    for (int i = 0; i < 13; i++) {
+        fprintf(f, "%g", (double)rows[i].angle_deg);
+        for (int m = 0; m < SR_METHOD_COUNT; m++) fprintf(f, ",%.5f", (double)rows[i].center[m].x);
+        fprintf(f, "\n");
+    }
+    fclose(f);
+    printf("%s\n", path);
+    free(img);
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+    return 0;
+}
