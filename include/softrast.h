@@ -17,5 +17,6 @@
 #include "softrast/render.h"
 #include "softrast/plan.h"
 #include "softrast/image.h"
+#include "softrast/scene_file.h"
 
 #endif

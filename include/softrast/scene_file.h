@@ -1,0 +1,124 @@
+/* softrast/scene_file.h: plain-text scene files (docs/scene-format.md).
+ *
+ * A scene file says, one statement a line, everything a softrast render
+ * needs: the image size and background, the camera, the global ambient, the
+ * lights, the materials (with their lighting model and its parameters by
+ * name) and the objects (an OBJ file, a generator, or vertices listed in the
+ * file, each with a transform, a material and every draw setting).
+ *
+ * Loading parses the text, builds every mesh and resolves every name; the
+ * result is a plain struct whose fields point into memory it owns, so a
+ * program can read it, change it (e.g. a material colour) and draw it with
+ * sr_scene_file_render or object by object with sr_draw. Every mistake is an
+ * SR_ERR_PARSE (or SR_ERR_RANGE, SR_ERR_IO for a missing file) whose context
+ * message reads "path:line:column: what is wrong".
+ */
+#ifndef SOFTRAST_SCENE_FILE_H
+#define SOFTRAST_SCENE_FILE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "context.h"
+#include "mesh.h"
+#include "render.h"
+#include "scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The camera as written; the scene's view and projection are derived from
+ * it (and from the image size, for the aspect ratio). */
+typedef struct sr_scene_camera {
+    bool orthographic;        /* default false: perspective */
+    sr_vec3 eye;              /* default (0, 0, 5) */
+    sr_vec3 target;           /* default (0, 0, 0) */
+    sr_vec3 up;               /* default (0, 1, 0) */
+    float fov_deg;            /* perspective vertical field of view, default 45 */
+    float near_plane, far_plane; /* default 0.1 and 100 */
+    float ortho_height;       /* orthographic: visible height in world units
+                                 (width from the aspect ratio), default 2 */
+    bool ortho_bounds;        /* orthographic with explicit left..top */
+    float left, right, bottom, top;
+} sr_scene_camera;
+
+typedef struct sr_scene_file_material {
+    char *name;
+    int line;                 /* of its `material` statement */
+    sr_material material;     /* model_params points at params */
+    void *params;             /* the model's parameters (owned), or NULL */
+} sr_scene_file_material;
+
+typedef struct sr_scene_file_object {
+    char *name;               /* as written, or "<mesh kind> #<n>" */
+    int line;                 /* of its `object` statement */
+    char *source;             /* what built the mesh, e.g. "uv_sphere radius
+                                 1 stacks 16 slices 32" or an OBJ path */
+    sr_mesh *mesh;            /* owned */
+    int material;             /* index into materials; -1: the default */
+    sr_draw_desc draw;        /* everything the draw needs: .mesh, .model and
+                                 .material point into this scene file */
+} sr_scene_file_object;
+
+typedef struct sr_scene_file {
+    sr_context *ctx;
+    char *path;               /* as given to the loader ("<memory>" name) */
+    int width, height;        /* default 320 x 240 */
+    sr_vec3 background;       /* default black */
+    sr_scene_camera camera;
+    sr_scene scene;           /* view, projection, lights, global ambient,
+                                 local viewer: pass it to sr_draw */
+    sr_light *lights;         /* scene.lights (owned), light_count entries */
+    char **light_names;       /* light_count names ("light <n>" when unnamed) */
+    int light_count;
+    sr_scene_file_material *materials;
+    int material_count;
+    sr_material default_material; /* objects without a material use it */
+    sr_scene_file_object *objects; /* in draw order */
+    int object_count;
+} sr_scene_file;
+
+/* Loads the scene file at path; OBJ paths inside are relative to the
+ * file's directory. Errors: SR_ERR_NULL, SR_ERR_IO (the scene file or an
+ * OBJ file cannot be read), SR_ERR_PARSE (any mistake in the text, with
+ * "path:line:column: ..." in the context message), SR_ERR_RANGE (a value
+ * out of range, same message form), SR_ERR_SIZE (file over 64 MiB or a
+ * generator too large), SR_ERR_NOMEM. *out is NULL on failure and nothing
+ * is leaked. */
+sr_result sr_scene_file_load(sr_context *ctx, const char *path, sr_scene_file **out);
+/* The same from len bytes of text; name (NULL: "<memory>") is used in
+ * messages and base_dir (NULL: ".") resolves OBJ paths. */
+sr_result sr_scene_file_parse(sr_context *ctx, const char *text, size_t len, const char *name, const char *base_dir,
+                              sr_scene_file **out);
+/* Frees everything; NULL is a no-op. */
+void sr_scene_file_destroy(sr_scene_file *sf);
+
+/* Changes the image size and re-derives the projection (aspect ratio).
+ * Errors: SR_ERR_NULL, SR_ERR_SIZE (outside 1..SR_MAX_FRAMEBUFFER_SIZE). */
+sr_result sr_scene_file_resize(sr_scene_file *sf, int width, int height);
+
+typedef struct sr_scene_render_desc {
+    sr_stats *object_stats;   /* object_count entries filled, or NULL */
+    const sr_probe *probe;    /* passed to every draw (one pixel only) */
+    void (*before_object)(void *user, int index); /* called before each draw */
+    void *user;
+} sr_scene_render_desc;
+
+/* Clears fb to the background and draws every object in order. fb must be
+ * sf->width x sf->height (SR_ERR_SIZE otherwise). desc may be NULL. An
+ * error from a draw stops the render; the message names the object and its
+ * line. Errors: those of sr_draw, SR_ERR_NULL, SR_ERR_SIZE. */
+sr_result sr_scene_file_render(sr_context *ctx, const sr_scene_file *sf, sr_framebuffer *fb,
+                               const sr_scene_render_desc *desc);
+
+/* Names used by the format, for reports: "gouraud", "flat", "phong",
+ * "unlit"; "back", "none", "front"; "directional", "point", "spot". "?" out
+ * of range. */
+const char *sr_shading_name(sr_shading shading);
+const char *sr_cull_name(sr_cull cull);
+const char *sr_light_kind_name(sr_light_kind kind);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
