@@ -41,6 +41,7 @@ typedef struct parser {
     token tok[MAX_TOKENS];
     int ntok;
     section sec;
+    section prev_sec;       /* the block the last header closed */
     int light_line;         /* the open light's line (validated at its end) */
     bool light_cutoff_set;
     sr__object_build ob;    /* the open object */
@@ -358,8 +359,11 @@ static sr_result st_material(parser *p)
     sr_scene_file *sf = p->sf;
     for (int i = 0; i < sf->material_count; i++)
         if (!strcmp(sf->materials[i].name, p->tok[1].text))
-            return perr(p, p->tok[1].col, SR_ERR_PARSE, "material '%s' is already defined on line %d",
-                        p->tok[1].text, sf->materials[i].line);
+            return perr(p, p->tok[1].col, SR_ERR_PARSE, "material '%s' is already defined on line %d%s",
+                        p->tok[1].text, sf->materials[i].line,
+                        p->prev_sec == SEC_OBJECT ? " (to give the object above this material, indent the line: "
+                                                    "at the start of a line 'material' opens a new material block)"
+                                                  : "");
     sr_scene_file_material *m = push(p, (void **)&sf->materials, &sf->material_count, sizeof *m);
     if (!m) return nomem(p);
     m->line = p->line;
@@ -387,7 +391,7 @@ static sr_result st_object(parser *p)
 
 /* ---- block properties ---- */
 
-static const char *const camera_keys[] = {"eye", "target", "up", "fov", "near", "far", "height", "bounds", NULL};
+static const char *const camera_keys[] = {"eye", "target", "up", "fov", "fov_radians", "near", "far", "height", "bounds", NULL};
 
 static sr_result prop_camera(parser *p)
 {
@@ -396,7 +400,11 @@ static sr_result prop_camera(parser *p)
     if (!strcmp(k, "eye")) return get_vec3(p, &c->eye);
     if (!strcmp(k, "target")) return get_vec3(p, &c->target);
     if (!strcmp(k, "up")) return get_vec3(p, &c->up);
-    if (!strcmp(k, "fov")) return get_one_float(p, 0.001f, 179.0f, &c->fov_deg);
+    if (!strcmp(k, "fov")) {
+        c->fov_radians = 0;
+        return get_one_float(p, 0.001f, 179.0f, &c->fov_deg);
+    }
+    if (!strcmp(k, "fov_radians")) return get_one_float(p, 1e-5f, 3.124f, &c->fov_radians);
     if (!strcmp(k, "near")) return get_one_float(p, 1e-6f, HUGE_VALF, &c->near_plane);
     if (!strcmp(k, "far")) return get_one_float(p, 1e-6f, HUGE_VALF, &c->far_plane);
     if (!strcmp(k, "height")) return get_one_float(p, 1e-6f, HUGE_VALF, &c->ortho_height);
@@ -710,6 +718,7 @@ static sr_result finish_section(parser *p)
             return r;
         }
     }
+    p->prev_sec = p->sec;
     p->sec = SEC_NONE;
     return SR_OK;
 }
@@ -719,7 +728,11 @@ static sr_result statement(parser *p)
     const char *k = p->tok[0].text;
     sr_scene_file *sf = p->sf;
     sr_result r;
-    if (!strcmp(k, "camera") || !strcmp(k, "light") || !strcmp(k, "material") || !strcmp(k, "object")) {
+    /* `material NAME` is both a block header and an object's property: an
+       indented one inside an object block is the property */
+    bool object_material = !strcmp(k, "material") && p->sec == SEC_OBJECT && p->tok[0].col > 1;
+    if (!object_material &&
+        (!strcmp(k, "camera") || !strcmp(k, "light") || !strcmp(k, "material") || !strcmp(k, "object"))) {
         if ((r = finish_section(p))) return r;
         if (k[0] == 'c') return st_camera(p);
         if (k[0] == 'l') return st_light(p);
@@ -780,7 +793,8 @@ void sr__scene_file_update_camera(sr_scene_file *sf)
     float aspect = (float)sf->width / (float)sf->height;
     sf->scene.view = sr_mat4_look_at(c->eye, c->target, c->up);
     if (!c->orthographic) {
-        sf->scene.projection = sr_mat4_perspective(c->fov_deg * (SR_PI / 180.0f), aspect, c->near_plane, c->far_plane);
+        float fovy = c->fov_radians > 0 ? c->fov_radians : c->fov_deg * (SR_PI / 180.0f);
+        sf->scene.projection = sr_mat4_perspective(fovy, aspect, c->near_plane, c->far_plane);
     } else if (c->ortho_bounds) {
         sf->scene.projection = sr_mat4_ortho(c->left, c->right, c->bottom, c->top, c->near_plane, c->far_plane);
     } else {

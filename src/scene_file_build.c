@@ -229,10 +229,13 @@ static sr_result vertex_statement(sr_context *ctx, sr__object_build *b, const sr
     bool tri = !strcmp(t->text[0], "triangle");
     if (!b->mesh) return fail(msg, ms, col, t->col[0], SR_ERR_PARSE, "'%s' before any 'vertex' line", t->text[0]);
     int n = t->n - 1;
-    if (tri ? n != 3 : n < 3)
-        return fail(msg, ms, col, n < 3 ? t->col[t->n - 1] + (int)strlen(t->text[t->n - 1]) + 1 : t->col[4],
-                    SR_ERR_PARSE, n < 3 ? "missing value: '%s' takes %s vertex numbers" : "unexpected '%s': '%s' takes %s vertex numbers",
-                    n < 3 ? t->text[0] : t->text[4], tri ? "3" : "3 or more");
+    const char *form = tri ? "3" : "3 or more";
+    if (n < 3)
+        return fail(msg, ms, col, t->col[t->n - 1] + (int)strlen(t->text[t->n - 1]) + 1, SR_ERR_PARSE,
+                    "missing value: '%s' takes %s vertex numbers", t->text[0], form);
+    if (tri && n > 3)
+        return fail(msg, ms, col, t->col[4], SR_ERR_PARSE, "unexpected '%s': 'triangle' takes 3 vertex numbers",
+                    t->text[4]);
     uint32_t idx[SR__SCENE_MAX_TOKENS];
     for (int i = 0; i < n; i++) {
         long v;

@@ -35,6 +35,8 @@ typedef struct sr_scene_camera {
     sr_vec3 target;           /* default (0, 0, 0) */
     sr_vec3 up;               /* default (0, 1, 0) */
     float fov_deg;            /* perspective vertical field of view, default 45 */
+    float fov_radians;        /* when > 0, used instead of fov_deg (exact
+                                 radians, as C programs pass them) */
     float near_plane, far_plane; /* default 0.1 and 100 */
     float ortho_height;       /* orthographic: visible height in world units
                                  (width from the aspect ratio), default 2 */

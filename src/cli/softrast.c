@@ -1,0 +1,517 @@
+/* softrast.c: the `softrast` command.
+ *
+ *   softrast render SCENE -o OUT.ppm|OUT.png [--width W] [--height H]
+ *                   [--threads N] [--stats]
+ *   softrast explain SCENE X Y [--width W] [--height H]
+ *   softrast --help | --version
+ *
+ * render loads a scene file (docs/scene-format.md), draws it and writes the
+ * image; explain draws the same scene with the pixel probe (render.h) on
+ * one pixel, object by object in draw order into a cleared framebuffer, so
+ * the pixel it explains is byte for byte the one render writes, and prints
+ * everything that made its colour. Exit codes (docs/scene-format.md):
+ * 0 success, 1 other failure (out of memory), 2 bad usage, 3 bad input
+ * (the scene or a file it names is missing or wrong), 4 the output cannot
+ * be written. Errors go to stderr, results to stdout.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+#include <unistd.h>
+#include "softrast.h"
+
+enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2, EXIT_INPUT = 3, EXIT_OUTPUT = 4 };
+
+static const char usage_text[] =
+    "usage: softrast render SCENE -o OUT.ppm|OUT.png [--width W] [--height H]\n"
+    "                       [--threads N] [--stats]\n"
+    "       softrast explain SCENE X Y [--width W] [--height H]\n"
+    "       softrast --help | --version\n";
+
+static const char help_text[] =
+    "\n"
+    "Renders a softrast scene file (docs/scene-format.md) without writing C.\n"
+    "\n"
+    "commands:\n"
+    "  render SCENE -o OUT   draw SCENE and write OUT (.ppm or .png)\n"
+    "  explain SCENE X Y     everything that made pixel (X, Y) its colour: the\n"
+    "                        triangles covering it, the depth tests, the\n"
+    "                        interpolated normal and position, every light's\n"
+    "                        terms, the sum and the bytes written\n"
+    "\n"
+    "options:\n"
+    "  -o, --output PATH     the image to write (render)\n"
+    "  --width W, --height H override the scene's image size (one alone keeps\n"
+    "                        the aspect ratio)\n"
+    "  --threads N           worker threads (0: one per core; the image never\n"
+    "                        depends on it)\n"
+    "  --stats               per object: the draw's statistics and its effects\n"
+    "                        plan, on stdout\n"
+    "  -h, --help            this text\n"
+    "  --version             the version\n"
+    "\n"
+    "exit status: 0 success, 1 other failure (out of memory), 2 bad usage,\n"
+    "3 bad input (scene or OBJ missing or malformed), 4 output not written.\n";
+
+static int usage_error(const char *fmt, const char *arg)
+{
+    fprintf(stderr, "softrast: ");
+    fprintf(stderr, fmt, arg);
+    fprintf(stderr, "\n%s", usage_text);
+    return EXIT_USAGE;
+}
+
+static int exit_for(sr_result r)
+{
+    switch (r) {
+    case SR_OK: return EXIT_OK;
+    case SR_ERR_NOMEM: return EXIT_FAIL;
+    default: return EXIT_INPUT;
+    }
+}
+
+typedef struct options {
+    const char *command, *scene, *output;
+    int width, height, threads;
+    bool stats;
+    int x, y;
+} options;
+
+static bool parse_int(const char *s, long lo, long hi, int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || errno || v < lo || v > hi) return false;
+    *out = (int)v;
+    return true;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->x = o->y = -1;
+    if (argc < 2) return usage_error("%s", "no command given");
+    o->command = argv[1];
+    if (strcmp(o->command, "render") && strcmp(o->command, "explain"))
+        return usage_error("unknown command '%s'", o->command);
+    bool explain = o->command[0] == 'e';
+    int positional = 0;
+    for (int i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
+            if (!val) return usage_error("%s needs a path", a);
+            o->output = val;
+            i++;
+        } else if (!strcmp(a, "--width") || !strcmp(a, "--height")) {
+            int *dst = a[2] == 'w' ? &o->width : &o->height;
+            if (!val || !parse_int(val, 1, SR_MAX_FRAMEBUFFER_SIZE, dst))
+                return usage_error("%s needs a whole number in 1..32768", a);
+            i++;
+        } else if (!strcmp(a, "--threads")) {
+            if (!val || !parse_int(val, 0, 256, &o->threads)) return usage_error("%s needs a whole number in 0..256", a);
+            i++;
+        } else if (!strcmp(a, "--stats")) {
+            o->stats = true;
+        } else if (a[0] == '-' && a[1] && !(a[1] >= '0' && a[1] <= '9')) {
+            return usage_error("unknown option '%s'", a);
+        } else {
+            if (positional == 0) o->scene = a;
+            else if (explain && positional == 1 && !parse_int(a, 0, SR_MAX_FRAMEBUFFER_SIZE, &o->x))
+                return usage_error("X must be a pixel column, got '%s'", a);
+            else if (explain && positional == 2 && !parse_int(a, 0, SR_MAX_FRAMEBUFFER_SIZE, &o->y))
+                return usage_error("Y must be a pixel row, got '%s'", a);
+            else if (positional > (explain ? 2 : 0)) return usage_error("unexpected argument '%s'", a);
+            positional++;
+        }
+    }
+    if (!o->scene) return usage_error("%s", "no scene file given");
+    if (explain) {
+        if (positional < 3) return usage_error("%s", "explain needs the pixel: SCENE X Y");
+        if (o->output) return usage_error("%s", "explain writes no image (-o is for render)");
+    } else {
+        if (!o->output) return usage_error("%s", "render needs -o OUT.ppm or -o OUT.png");
+        const char *dot = strrchr(o->output, '.');
+        if (!dot || (strcasecmp(dot, ".ppm") && strcasecmp(dot, ".png")))
+            return usage_error("the output must end in .ppm or .png: '%s'", o->output);
+    }
+    return EXIT_OK;
+}
+
+/* Loads the scene and applies the size options. */
+static int load(sr_context *ctx, const options *o, sr_scene_file **out)
+{
+    sr_result r = sr_scene_file_load(ctx, o->scene, out);
+    if (r) {
+        fprintf(stderr, "softrast: %s\n", sr_context_errmsg(ctx));
+        return exit_for(r);
+    }
+    sr_scene_file *sf = *out;
+    int w = sf->width, h = sf->height;
+    if (o->width && o->height) w = o->width, h = o->height;
+    else if (o->width) w = o->width, h = (int)((double)o->width * sf->height / sf->width + 0.5);
+    else if (o->height) h = o->height, w = (int)((double)o->height * sf->width / sf->height + 0.5);
+    if (w < 1) w = 1;
+    if (h < 1) h = 1;
+    if (w > SR_MAX_FRAMEBUFFER_SIZE || h > SR_MAX_FRAMEBUFFER_SIZE || sr_scene_file_resize(sf, w, h) != SR_OK) {
+        fprintf(stderr, "softrast: image size %d x %d is outside 1..%d\n", w, h, SR_MAX_FRAMEBUFFER_SIZE);
+        return EXIT_USAGE;
+    }
+    return EXIT_OK;
+}
+
+/* ---- render ---- */
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+typedef struct progress {
+    const sr_scene_file *sf;
+    bool tty;
+    bool shown;
+    double start;
+} progress;
+
+/* A progress line for renders that take long: only on a terminal, and only
+ * once half a second has passed, so quick renders and pipes stay silent. */
+static void on_object(void *user, int index)
+{
+    progress *pg = user;
+    if (!pg->tty || now_seconds() - pg->start < 0.5) return;
+    fprintf(stderr, "\rsoftrast: drawing object %d of %d (%s)...\033[K", index + 1, pg->sf->object_count,
+            pg->sf->objects[index].name);
+    fflush(stderr);
+    pg->shown = true;
+}
+
+static void print_stats(sr_context *ctx, const sr_scene_file *sf, const sr_stats *st, double seconds)
+{
+    static const char *const kinds[] = {"directional", "point", "spot"};
+    printf("scene %s: %d x %d, %d object%s, %d light%s, %.1f ms\n", sf->path, sf->width, sf->height, sf->object_count,
+           sf->object_count == 1 ? "" : "s", sf->light_count, sf->light_count == 1 ? "" : "s", seconds * 1e3);
+    for (int i = 0; i < sf->object_count; i++) {
+        const sr_scene_file_object *o = &sf->objects[i];
+        const sr_stats *s = &st[i];
+        printf("\nobject '%s' (line %d): %s\n", o->name, o->line, o->source);
+        printf("  vertices     %llu in, %llu lit\n", (unsigned long long)s->vertices_in,
+               (unsigned long long)s->vertices_lit);
+        printf("  triangles    %llu in: %llu rasterized, %llu culled, %llu clipped, %llu outside, %llu degenerate, "
+               "%llu rejected\n",
+               (unsigned long long)s->triangles_in, (unsigned long long)s->triangles_rasterized,
+               (unsigned long long)s->triangles_culled, (unsigned long long)s->triangles_clipped,
+               (unsigned long long)s->triangles_outside, (unsigned long long)s->triangles_degenerate,
+               (unsigned long long)s->triangles_rejected);
+        printf("  fragments    %llu tested, %llu passed, %llu shaded\n", (unsigned long long)s->fragments_tested,
+               (unsigned long long)s->fragments_passed, (unsigned long long)s->fragments_shaded);
+        printf("  lit          %llu faces, %llu pixels\n", (unsigned long long)s->faces_lit,
+               (unsigned long long)s->pixels_lit);
+        printf("  light evals ");
+        for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++)
+            printf(" %s %llu%s", kinds[k], (unsigned long long)s->light_evals[k], k + 1 < SR_LIGHT_KIND_COUNT ? "," : "\n");
+        printf("  work         %llu specular, %llu attenuation, %llu spot tests, %llu varyings interpolated\n",
+               (unsigned long long)s->specular_evals, (unsigned long long)s->attenuation_evals,
+               (unsigned long long)s->spot_tests, (unsigned long long)s->varyings_interpolated);
+        sr_plan plan;
+        char buf[2048];
+        if (sr_plan_derive(ctx, &sf->scene, &o->draw, &plan) == SR_OK) {
+            sr_plan_dump(&plan, buf, sizeof buf);
+            /* indent the dump under its object */
+            for (char *line = strtok(buf, "\n"); line; line = strtok(NULL, "\n")) printf("  %s\n", line);
+        }
+    }
+}
+
+static int cmd_render(sr_context *ctx, const options *o)
+{
+    sr_scene_file *sf = NULL;
+    int rc = load(ctx, o, &sf);
+    if (rc) return rc;
+    sr_framebuffer *fb = NULL;
+    sr_stats *stats = NULL;
+    sr_result r = sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = sf->width, .height = sf->height}, &fb);
+    if (!r && sf->object_count && !(stats = calloc((size_t)sf->object_count, sizeof *stats))) r = SR_ERR_NOMEM;
+    if (r) {
+        fprintf(stderr, "softrast: %s\n", r == SR_ERR_NOMEM ? "out of memory" : sr_context_errmsg(ctx));
+        rc = exit_for(r);
+        goto done;
+    }
+    progress pg = {sf, isatty(2) != 0, false, now_seconds()};
+    sr_scene_render_desc rd = {.object_stats = stats, .before_object = on_object, .user = &pg};
+    r = sr_scene_file_render(ctx, sf, fb, &rd);
+    double seconds = now_seconds() - pg.start;
+    if (pg.shown) fprintf(stderr, "\r\033[K");
+    if (r) {
+        fprintf(stderr, "softrast: %s\n", sr_context_errmsg(ctx));
+        rc = exit_for(r);
+        goto done;
+    }
+    r = sr_image_write(ctx, o->output, fb->width, fb->height, 4, fb->rgba8);
+    if (r) {
+        fprintf(stderr, "softrast: %s\n", sr_context_errmsg(ctx));
+        rc = r == SR_ERR_NOMEM ? EXIT_FAIL : EXIT_OUTPUT;
+        goto done;
+    }
+    if (o->stats) print_stats(ctx, sf, stats, seconds);
+done:
+    free(stats);
+    sr_framebuffer_destroy(fb);
+    sr_scene_file_destroy(sf);
+    return rc;
+}
+
+/* ---- explain ---- */
+
+typedef struct probe_hit {
+    int object;
+    sr_probe_hit hit;
+} probe_hit;
+
+typedef struct probe_log {
+    int object;           /* being drawn */
+    probe_hit *hits;
+    int count, cap;
+    bool nomem;
+} probe_log;
+
+static void on_probe_object(void *user, int index) { ((probe_log *)user)->object = index; }
+
+static void on_hit(void *user, const sr_probe_hit *h)
+{
+    probe_log *log = user;
+    if (log->count == log->cap) {
+        int cap = log->cap ? log->cap * 2 : 16;
+        probe_hit *n = realloc(log->hits, (size_t)cap * sizeof *n);
+        if (!n) {
+            log->nomem = true;
+            return;
+        }
+        log->hits = n;
+        log->cap = cap;
+    }
+    log->hits[log->count].object = log->object;
+    log->hits[log->count].hit = *h;
+    log->count++;
+}
+
+static void vec(const char *label, sr_vec3 v) { printf("%s(%.6g, %.6g, %.6g)\n", label, (double)v.x, (double)v.y, (double)v.z); }
+
+static const char *model_name(const sr_draw_desc *d)
+{
+    return d->material && d->material->model ? d->material->model->name : "blinn-phong (the default)";
+}
+
+/* The lighting equation term by term at one point. */
+static bool print_shade(sr_context *ctx, const sr_scene_file *sf, const sr_draw_desc *d, sr_vec3 pos, sr_vec3 n,
+                        const char *indent, sr_vec3 *color)
+{
+    sr_shade_report rep;
+    sr_shade_input in = {.position = pos, .normal = n};
+    if (sr_shade_point(ctx, &sf->scene, d, &in, &rep) != SR_OK) {
+        printf("%s(cannot evaluate: %s)\n", indent, sr_context_errmsg(ctx));
+        return false;
+    }
+    printf("%sbase (emission + ambient x global ambient)  (%.6g, %.6g, %.6g)\n", indent, (double)rep.base.x,
+           (double)rep.base.y, (double)rep.base.z);
+    if (rep.light_count == 0) printf("%sno light can contribute\n", indent);
+    for (int i = 0; i < rep.light_count; i++) {
+        const sr_light_report *l = &rep.lights[i];
+        const sr_light *sl = &sf->lights[l->light];
+        printf("%slight '%s' (%s): distance ", indent, sf->light_names[l->light], sr_light_kind_name(sl->kind));
+        if (isinf(l->distance)) printf("infinite");
+        else printf("%.6g", (double)l->distance);
+        printf(", attenuation %.6g, spot %.6g, N.L %.6g\n", (double)l->attenuation, (double)l->spot, (double)l->n_dot_l);
+        printf("%s    ambient  (%.6g, %.6g, %.6g)\n", indent, (double)l->ambient.x, (double)l->ambient.y,
+               (double)l->ambient.z);
+        printf("%s    diffuse  (%.6g, %.6g, %.6g)\n", indent, (double)l->diffuse.x, (double)l->diffuse.y,
+               (double)l->diffuse.z);
+        printf("%s    specular (%.6g, %.6g, %.6g)\n", indent, (double)l->specular.x, (double)l->specular.y,
+               (double)l->specular.z);
+    }
+    printf("%ssum      (%.6g, %.6g, %.6g)\n", indent, (double)rep.color.x, (double)rep.color.y, (double)rep.color.z);
+    *color = rep.color;
+    return true;
+}
+
+static bool same(sr_vec3 a, sr_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+static void explain_fragment(sr_context *ctx, const sr_scene_file *sf, const probe_hit *ph)
+{
+    const sr_scene_file_object *o = &sf->objects[ph->object];
+    const sr_probe_hit *h = &ph->hit;
+    const sr_draw_desc *d = &o->draw;
+    const sr_mesh *m = o->mesh;
+    sr_plan plan;
+    bool have_plan = sr_plan_derive(ctx, &sf->scene, d, &plan) == SR_OK;
+    bool constant = have_plan && plan.variant == SR_VARIANT_CONSTANT;
+    const uint32_t *tri = &m->indices[3 * h->triangle];
+    printf("\nthe fragment that made the colour:\n");
+    printf("  object       '%s' (line %d): %s\n", o->name, o->line, o->source);
+    printf("  triangle     %d, vertices %u %u %u%s\n", h->triangle, tri[0], tri[1], tri[2],
+           h->clipped ? " (clipped: the weights refer to its clipped piece)" : "");
+    printf("  barycentrics (%.6g, %.6g, %.6g) in screen space\n", (double)h->lambda[0], (double)h->lambda[1],
+           (double)h->lambda[2]);
+    printf("  weights      (%.6g, %.6g, %.6g) %s\n", (double)h->weight[0], (double)h->weight[1], (double)h->weight[2],
+           !have_plan || plan.varying_floats == 0      ? "(nothing is interpolated)"
+           : (plan.effects & SR_EFFECT_PERSPECTIVE) ? "(perspective-corrected)"
+                                                    : "(screen-linear)");
+    printf("  depth        %.9g (reversed: 1 = near plane), stored before %.9g\n", (double)h->depth,
+           (double)h->stored_depth);
+    const char *mat = o->material >= 0 ? sf->materials[o->material].name : "(default)";
+    printf("  shading      %s, model %s, material %s\n", sr_shading_name(d->shading), model_name(d), mat);
+    sr_vec3 explained = h->color;
+    bool checked = false;
+    if (constant && d->shading != SR_SHADING_FLAT) {
+        printf("  the plan found nothing that varies over this object (variant constant): one colour for all of it\n");
+        if (d->shading == SR_SHADING_UNLIT) {
+            vec("  material diffuse ", d->material->diffuse);
+            explained = d->material->diffuse;
+            checked = true;
+        } else {
+            checked = print_shade(ctx, sf, d, sr_v3(0, 0, 0), sr_v3(0, 0, 0), "    ", &explained);
+        }
+    } else if (d->shading == SR_SHADING_PHONG) {
+        vec("  normal       ", h->normal);
+        vec("  position     ", h->position);
+        printf("  lighting at that point, eye space (sr_shade_point):\n");
+        checked = print_shade(ctx, sf, d, h->position, h->normal, "    ", &explained);
+    } else if (d->shading == SR_SHADING_FLAT) {
+        sr_vec3 c = sr_vec3_scale(sr_vec3_add(h->eye_position[0], sr_vec3_add(h->eye_position[1], h->eye_position[2])),
+                                  1.0f / 3.0f);
+        vec("  face normal  ", h->face_normal);
+        vec("  centroid     ", c);
+        printf("  flat: lit once for the triangle, at its centroid with its face normal:\n");
+        checked = print_shade(ctx, sf, d, c, h->face_normal, "    ", &explained);
+    } else {
+        /* Gouraud or unlit: colours at the vertices, interpolated */
+        for (int v = 0; v < 3; v++) {
+            printf("  vertex %u: position", tri[v]);
+            vec(" ", h->eye_position[v]);
+            if (d->shading == SR_SHADING_GOURAUD) {
+                vec("    normal   ", h->eye_normal[v]);
+                sr_vec3 c;
+                print_shade(ctx, sf, d, h->eye_position[v], h->eye_normal[v], "    ", &c);
+                if (!same(c, h->vertex_color[v]))
+                    vec("    interpolated as (clamped to [0, 1] first) ", h->vertex_color[v]);
+            } else {
+                vec("    colour   ", h->vertex_color[v]);
+            }
+        }
+        /* the raster's form: c0 + w1 (c1 - c0) + w2 (c2 - c0) */
+        const sr_vec3 *c = h->vertex_color;
+        sr_vec3 s = sr_vec3_add(c[0], sr_vec3_add(sr_vec3_scale(sr_vec3_sub(c[1], c[0]), h->weight[1]),
+                                                  sr_vec3_scale(sr_vec3_sub(c[2], c[0]), h->weight[2])));
+        printf("  interpolated: %.6g c0 + %.6g c1 + %.6g c2 = (%.6g, %.6g, %.6g)\n", (double)h->weight[0],
+               (double)h->weight[1], (double)h->weight[2], (double)s.x, (double)s.y, (double)s.z);
+        explained = s;
+        checked = !h->clipped;
+    }
+    printf("  colour       (%.6g, %.6g, %.6g) unclamped\n", (double)h->color.x, (double)h->color.y, (double)h->color.z);
+    sr_vec3 dd = sr_vec3_sub(explained, h->color);
+    if (checked && (fabsf(dd.x) > 1e-5f || fabsf(dd.y) > 1e-5f || fabsf(dd.z) > 1e-5f)) {
+        printf("  note         the terms above sum to a colour that differs from the drawn one by (%.3g, %.3g, %.3g)"
+               "%s\n",
+               (double)dd.x, (double)dd.y, (double)dd.z,
+               m->tangents && have_plan && (plan.model_needs & SR_NEEDS_TANGENT)
+                   ? " (the draw used the mesh's tangents; the terms use a frame built from the normal)"
+                   : "");
+    }
+    printf("  written      %u %u %u (each channel clamped to [0, 1], then round(255 c))\n", h->rgba[0], h->rgba[1],
+           h->rgba[2]);
+}
+
+static int cmd_explain(sr_context *ctx, const options *o)
+{
+    sr_scene_file *sf = NULL;
+    int rc = load(ctx, o, &sf);
+    if (rc) return rc;
+    if (o->x >= sf->width || o->y >= sf->height) {
+        fprintf(stderr, "softrast: pixel (%d, %d) is outside the %d x %d image\n", o->x, o->y, sf->width, sf->height);
+        sr_scene_file_destroy(sf);
+        return EXIT_USAGE;
+    }
+    sr_framebuffer *fb = NULL;
+    probe_log log = {0};
+    sr_result r = sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = sf->width, .height = sf->height}, &fb);
+    sr_probe probe = {o->x, o->y, on_hit, &log};
+    if (!r) {
+        sr_scene_render_desc rd = {.probe = &probe, .before_object = on_probe_object, .user = &log};
+        r = sr_scene_file_render(ctx, sf, fb, &rd);
+    }
+    if (!r && log.nomem) r = SR_ERR_NOMEM;
+    if (r) {
+        fprintf(stderr, "softrast: %s\n", r == SR_ERR_NOMEM ? "out of memory" : sr_context_errmsg(ctx));
+        rc = exit_for(r);
+        goto done;
+    }
+    const uint8_t *px = fb->rgba8 + ((size_t)o->y * (size_t)fb->width + (size_t)o->x) * 4;
+    int final = -1;
+    for (int i = 0; i < log.count; i++)
+        if (log.hits[i].hit.event == SR_PROBE_FRAGMENT && log.hits[i].hit.passed) final = i;
+    printf("pixel (%d, %d) of %s (%d x %d)\n", o->x, o->y, sf->path, sf->width, sf->height);
+    printf("value: %u %u %u\n", px[0], px[1], px[2]);
+    if (final < 0) {
+        printf("background (%.6g, %.6g, %.6g): ", (double)sf->background.x, (double)sf->background.y,
+               (double)sf->background.z);
+        if (log.count == 0) printf("no triangle of any object covers this pixel\n");
+        else printf("every triangle over this pixel was culled or failed the depth test (below)\n");
+    } else {
+        printf("written by object '%s', triangle %d\n", sf->objects[log.hits[final].object].name,
+               log.hits[final].hit.triangle);
+    }
+    if (log.count) printf("\ntriangles over the pixel, in draw order:\n");
+    for (int i = 0; i < log.count; i++) {
+        const probe_hit *ph = &log.hits[i];
+        const sr_scene_file_object *ob = &sf->objects[ph->object];
+        printf("  object '%s' triangle %d: ", ob->name, ph->hit.triangle);
+        if (ph->hit.event == SR_PROBE_CULLED) {
+            printf("culled (it faces %s and cull is %s)\n", ob->draw.cull == SR_CULL_FRONT ? "the viewer" : "away",
+                   sr_cull_name(ob->draw.cull));
+            continue;
+        }
+        printf("depth %.9g, stored %.9g: %s%s%s\n", (double)ph->hit.depth, (double)ph->hit.stored_depth,
+               ph->hit.passed ? "passed the depth test" : "failed the depth test (something nearer was drawn first)",
+               ph->hit.clipped ? ", clipped" : "", i == final ? "  <- final" : ph->hit.passed ? ", later covered" : "");
+    }
+    if (final >= 0) explain_fragment(ctx, sf, &log.hits[final]);
+done:
+    free(log.hits);
+    sr_framebuffer_destroy(fb);
+    sr_scene_file_destroy(sf);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))) {
+        printf("%s%s", usage_text, help_text);
+        return EXIT_OK;
+    }
+    if (argc >= 2 && !strcmp(argv[1], "--version")) {
+        printf("softrast %s\n", SOFTRAST_VERSION);
+        return EXIT_OK;
+    }
+    options o;
+    int rc = parse_args(argc, argv, &o);
+    if (rc) return rc;
+    sr_context *ctx = NULL;
+    if (sr_context_create(&(sr_context_desc){.threads = o.threads}, &ctx) != SR_OK) {
+        fprintf(stderr, "softrast: cannot create a context (out of memory)\n");
+        return EXIT_FAIL;
+    }
+    rc = o.command[0] == 'r' ? cmd_render(ctx, &o) : cmd_explain(ctx, &o);
+    if (fflush(stdout) != 0 && rc == EXIT_OK) {
+        fprintf(stderr, "softrast: cannot write to stdout: %s\n", strerror(errno));
+        rc = EXIT_OUTPUT;
+    }
+    sr_context_destroy(ctx);
+    return rc;
+}
