@@ -20,5 +20,6 @@
 #include "softrast/polygon.h"
 #include "softrast/artifacts.h"
 #include "softrast/accuracy.h"
+#include "softrast/scene_file.h"
 
 #endif
