@@ -33,9 +33,15 @@ for bin in "$@"; do
     if [ "$short" = ppm ]; then
         for f in $(find data tests -name '*.ppm' 2>/dev/null); do cp -n "$f" "$corpus"/ || true; done
     fi
+    # the pipeline target reads a structured record of a few hundred bytes:
+    # let libFuzzer use the whole length at once (its default grows the
+    # limit slowly and spends a short run on inputs too short for lights)
+    opts="-max_len=65536"
+    [ "$short" = pipeline ] && opts="-max_len=2048 -len_control=0"
     echo "== fuzz $name for ${secs}s (corpus $corpus)"
+    # shellcheck disable=SC2086
     if ! "$bin" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="out/fuzz/$short-" \
-            -max_len=65536 "$corpus" >"out/fuzz/$short.log" 2>&1; then
+            $opts "$corpus" >"out/fuzz/$short.log" 2>&1; then
         echo "fuzz: $name FAILED; see out/fuzz/$short.log and out/fuzz/$short-*" >&2
         tail -30 "out/fuzz/$short.log" >&2
         status=1
