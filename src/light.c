@@ -65,7 +65,7 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
  * model has one, and every positional light runs the attenuation formula
  * and the cone test. Where the plan would have skipped them they are run
  * with values that give the skipped result exactly (k = (1,0,0): att = 1;
- * a cone with cos_cutoff 0 and exponent 0: sd >= 0 always passes, spot = 1;
+ * a cone with cos_cutoff -2 and exponent 0: every cosine passes, spot = 1;
  * zero colours: zero terms), so the bytes equal the specialised path's and
  * the difference shows only in the counters. */
 void sr__light_generalize(sr__light *l, bool model_has_specular)
@@ -81,7 +81,7 @@ void sr__light_generalize(sr__light *l, bool model_has_specular)
     }
     if (!l->cone) {
         l->cone = true;
-        l->cos_cutoff = 0.0f;
+        l->cos_cutoff = -2.0f; /* below any cosine, rounding included */
         l->spot_exponent = 0.0f;
         l->smooth_edge = false;
     }
@@ -113,12 +113,18 @@ bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *s, sr__cou
     }
     if (l->cone) {
         c->spot_tests++;
+        /* the cone test on the unclamped cosine (Mesa t_vb_lighttmp.h):
+         * with the clamp first, a 90-degree cone (cos_cutoff 0) would pass
+         * points BEHIND the light (max(cos, 0) = 0 >= 0) and light them with
+         * 0^0 = 1 at exponent 0; this way 90 degrees is exactly the closed
+         * half-space in front of the light. The clamp then keeps powf's base
+         * non-negative. */
         float sd = -sr_vec3_dot(s->L, l->spot_dir);
-        sd = sd > 0.0f ? sd : 0.0f;
         if (!(sd >= l->cos_cutoff)) {
             s->spot = 0.0f;
             return false;
         }
+        sd = sd > 0.0f ? sd : 0.0f;
         float f = l->spot_exponent == 0.0f ? 1.0f : powf(sd, l->spot_exponent);
         if (l->smooth_edge && sd < l->cos_inner) {
             float t = (sd - l->cos_cutoff) / (l->cos_inner - l->cos_cutoff);
