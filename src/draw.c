@@ -91,6 +91,134 @@ static sr_vec3 face_normal(sr_vec3 p0, sr_vec3 p1, sr_vec3 p2, bool front_cw)
     return front_cw ? sr_vec3_neg(n) : n;
 }
 
+/* Work split for the geometry stages: fixed chunk sizes, so the split (and
+ * therefore every result) does not depend on the thread count. */
+#define VERTEX_CHUNK 2048
+#define TRIANGLE_CHUNK 1024
+
+typedef struct vertex_chunk {
+    sr__counters counters;
+    uint64_t lit;
+} vertex_chunk;
+
+typedef struct geo_chunk {
+    int first, count;        /* source triangles */
+    size_t out_start;        /* region of the triangle array it fills */
+    size_t out_count;
+    sr_stats st;             /* its triangle counts */
+    sr__counters counters;   /* flat lighting work */
+} geo_chunk;
+
+typedef struct geo_job {
+    const sr__draw_setup *s;
+    const sr_framebuffer *fb;
+    sr__vtx *verts;
+    sr_vec3 *eye;
+    uint8_t *valid, *code, *gcode;
+    float gx, gy;
+    int nvar;
+    sr_vec3 draw_color;
+    sr__tri *tris;
+    vertex_chunk *vchunks;
+    geo_chunk *gchunks;
+} geo_job;
+
+/* Every set-up triangle, in submission order. */
+#define FOR_EACH_TRI(chunks, n, i)                                                                          \
+    for (int c_ = 0; c_ < (n); c_++)                                                                         \
+        for (size_t i = (chunks)[c_].out_start; i < (chunks)[c_].out_start + (chunks)[c_].out_count; i++)
+
+static void vertex_chunk_run(void *arg, int c)
+{
+    geo_job *j = arg;
+    int nv = j->s->mesh->vertex_count;
+    int begin = c * VERTEX_CHUNK, end = begin + VERTEX_CHUNK < nv ? begin + VERTEX_CHUNK : nv;
+    vertex_chunk *vc = &j->vchunks[c];
+    sr__vertex_run(j->s, begin, end, j->verts, j->eye, j->valid, &vc->counters, &vc->lit);
+    /* outcodes once per vertex, not per triangle use (~6 per vertex) */
+    for (int v = begin; v < end; v++) {
+        j->code[v] = j->valid[v] ? (uint8_t)sr__clip_outcode(j->verts[v].clip, 1.0f, 1.0f) : 0;
+        j->gcode[v] = j->valid[v] ? (uint8_t)sr__clip_outcode(j->verts[v].clip, j->gx, j->gy) : 0;
+    }
+}
+
+static void geo_chunk_run(void *arg, int c)
+{
+    geo_job *j = arg;
+    const sr__draw_setup *s = j->s;
+    const sr_mesh *mesh = s->mesh;
+    const sr_framebuffer *fb = j->fb;
+    const int nv = mesh->vertex_count, nvar = j->nvar;
+    geo_chunk *g = &j->gchunks[c];
+    sr_stats *st = &g->st;
+    const sr__vtx *verts = j->verts;
+    const sr_vec3 *eye = j->eye;
+    for (int i = g->first; i < g->first + g->count; i++) {
+        uint32_t ia = mesh->indices[3 * i], ib = mesh->indices[3 * i + 1], ic = mesh->indices[3 * i + 2];
+        if (ia >= (uint32_t)nv || ib >= (uint32_t)nv || ic >= (uint32_t)nv || !j->valid[ia] || !j->valid[ib] ||
+            !j->valid[ic]) {
+            st->triangles_rejected++;
+            continue;
+        }
+        const sr__vtx *tv[3] = {&verts[ia], &verts[ib], &verts[ic]};
+        if (j->code[ia] & j->code[ib] & j->code[ic]) {
+            st->triangles_outside++;
+            continue;
+        }
+        unsigned ga = j->gcode[ia], gb = j->gcode[ib], gc = j->gcode[ic];
+        sr__vtx poly[SR__MAX_CLIP_VERTS];
+        const sr__vtx *pv[SR__MAX_CLIP_VERTS];
+        int np = 3;
+        if (ga | gb | gc) {
+            st->triangles_clipped++;
+            sr__vtx in[3] = {*tv[0], *tv[1], *tv[2]};
+            np = sr__clip_polygon(in, 3, nvar, ga | gb | gc, j->gx, j->gy, poly);
+            if (np < 3) {
+                st->triangles_outside++;
+                continue;
+            }
+            for (int k = 0; k < np; k++) pv[k] = &poly[k];
+        } else {
+            for (int k = 0; k < 3; k++) pv[k] = tv[k];
+        }
+        sr_vec3 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
+        bool have_color = !s->face_lighting;
+        sr_vec3 tri_color = j->draw_color;
+        for (int k = 1; k + 1 < np; k++) {
+            sr__tri *t = &j->tris[g->out_start + g->out_count];
+            int res = sr__setup_triangle(pv[0], pv[k], pv[k + 1], nvar, fb->width, fb->height, s->subpixel_bits,
+                                         s->draw.cull, s->front_cw, s->perspective, t);
+            if (res == SR__SETUP_CULLED) {
+                st->triangles_culled++;
+                if (s->draw.probe) report_culled(s, fb, pv, np, nvar, i, fn);
+                break; /* the pieces of one triangle all face the same way */
+            }
+            if (res == SR__SETUP_DEGENERATE) {
+                if (np == 3) st->triangles_degenerate++;
+                continue;
+            }
+            if (res == SR__SETUP_EMPTY) continue;
+            if (!have_color) {
+                /* flat: light once per source triangle, at its centroid */
+                sr_vec3 cen = sr_vec3_scale(sr_vec3_add(eye[ia], sr_vec3_add(eye[ib], eye[ic])), 1.0f / 3.0f);
+                sr_vec3 T = sr__tangent_from_normal(fn);
+                tri_color = sr__shade(&s->shader, cen, fn, T, sr_vec3_cross(fn, T), sr_v2(0, 0), &g->counters, NULL);
+                st->faces_lit++;
+                have_color = true;
+            }
+            t->flat_color = tri_color;
+            t->face_normal = fn;
+            t->source = i;
+            t->vid[0] = ia;
+            t->vid[1] = ib;
+            t->vid[2] = ic;
+            t->clipped = np > 3 || (ga | gb | gc) != 0;
+            g->out_count++;
+            st->triangles_rasterized++;
+        }
+    }
+}
+
 sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, const sr_draw_desc *draw,
                   sr_stats *stats)
 {
@@ -107,119 +235,106 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     const int nv = mesh->vertex_count, nt = mesh->triangle_count;
     const int nvar = pl->varying_floats;
 
-    /* ---- vertex stage ---- */
+    /* ---- vertex stage, in chunks (in parallel when there are threads) ---- */
     size_t vbytes;
     if (!sr__mul_size((size_t)nv, sizeof(sr__vtx) + sizeof(sr_vec3) + 3, &vbytes))
         return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: vertex buffer size overflows");
     uint8_t *vmem = sr__scratch(ctx, SLOT_VERTS, vbytes);
     if (!vmem) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for %d vertices", nv);
-    sr__vtx *verts = (sr__vtx *)vmem;
-    sr_vec3 *eye = (sr_vec3 *)(vmem + (size_t)nv * sizeof(sr__vtx));
-    uint8_t *valid = vmem + (size_t)nv * (sizeof(sr__vtx) + sizeof(sr_vec3));
-    uint8_t *code = valid + nv, *gcode = code + nv; /* outcodes: frustum, guard band */
-    sr__counters vc;
-    memset(&vc, 0, sizeof vc);
-    uint64_t vertices_lit = 0;
-    sr__vertex_run(s, 0, nv, verts, eye, valid, &vc, &vertices_lit);
-    const float gx = guard_band(fb->width), gy = guard_band(fb->height);
-    /* per vertex, not per triangle use: a vertex is shared by ~6 triangles */
-    for (int v = 0; v < nv; v++) {
-        code[v] = valid[v] ? (uint8_t)sr__clip_outcode(verts[v].clip, 1.0f, 1.0f) : 0;
-        gcode[v] = valid[v] ? (uint8_t)sr__clip_outcode(verts[v].clip, gx, gy) : 0;
-    }
+    const int nvc = (nv + VERTEX_CHUNK - 1) / VERTEX_CHUNK, ntc = (nt + TRIANGLE_CHUNK - 1) / TRIANGLE_CHUNK;
+    size_t chunk_bytes = (size_t)nvc * sizeof(vertex_chunk) + (size_t)ntc * sizeof(geo_chunk) + 16;
+    uint8_t *cmem = sr__scratch(ctx, SLOT_COUNTS, chunk_bytes);
+    if (!cmem) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory");
+    vertex_chunk *vchunks = (vertex_chunk *)(void *)cmem;
+    geo_chunk *gchunks = (geo_chunk *)(void *)(cmem + (size_t)nvc * sizeof(vertex_chunk));
+    geo_job gj;
+    memset(&gj, 0, sizeof gj);
+    gj.s = s;
+    gj.fb = fb;
+    gj.verts = (sr__vtx *)vmem;
+    gj.eye = (sr_vec3 *)(vmem + (size_t)nv * sizeof(sr__vtx));
+    gj.valid = vmem + (size_t)nv * (sizeof(sr__vtx) + sizeof(sr_vec3));
+    gj.code = gj.valid + nv;
+    gj.gcode = gj.code + nv; /* outcodes: frustum, guard band */
+    gj.gx = guard_band(fb->width);
+    gj.gy = guard_band(fb->height);
+    gj.nvar = nvar;
+    gj.vchunks = vchunks;
+    gj.gchunks = gchunks;
+    /* probe reports must come in order: everything on this thread */
+    const bool serial = ctx->threads <= 1 || s->draw.probe;
+    for (int c = 0; c < nvc; c++) memset(&vchunks[c], 0, sizeof vchunks[c]);
+    if (serial)
+        for (int c = 0; c < nvc; c++) vertex_chunk_run(&gj, c);
+    else
+        sr__parallel_for(ctx, nvc, vertex_chunk_run, &gj);
 
-    /* ---- per triangle: reject, clip, set up ---- */
+    /* ---- per triangle: reject, clip, set up, in chunks ---- */
     sr_stats st;
     memset(&st, 0, sizeof st);
     st.vertices_in = (uint64_t)nv;
-    st.vertices_lit = vertices_lit;
     st.triangles_in = (uint64_t)nt;
     st.variant = (int)pl->variant;
-    size_t tri_cap = 0;
-    sr__tri *tris = NULL;
-    size_t ntris = 0;
+    sr__counters vc;
+    memset(&vc, 0, sizeof vc);
+    for (int c = 0; c < nvc; c++) {
+        add_counters(&vc, &vchunks[c].counters);
+        st.vertices_lit += vchunks[c].lit;
+    }
     const bool constant = s->constant_color;
-    sr_vec3 draw_color = sr_v3(0, 0, 0);
     sr__counters fc;
     memset(&fc, 0, sizeof fc);
+    gj.draw_color = sr_v3(0, 0, 0);
     if (constant && !s->face_lighting) {
         /* one colour for the whole draw: no light can vary over it */
-        draw_color = pl->shading == SR_SHADING_UNLIT
-                         ? s->material.diffuse
-                         : sr__shade(&s->shader, sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0),
-                                     sr_v2(0, 0), &fc, NULL);
+        gj.draw_color = pl->shading == SR_SHADING_UNLIT
+                            ? s->material.diffuse
+                            : sr__shade(&s->shader, sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0),
+                                        sr_v2(0, 0), &fc, NULL);
     }
-    for (int i = 0; i < nt; i++) {
-        uint32_t ia = mesh->indices[3 * i], ib = mesh->indices[3 * i + 1], ic = mesh->indices[3 * i + 2];
-        if (ia >= (uint32_t)nv || ib >= (uint32_t)nv || ic >= (uint32_t)nv || !valid[ia] || !valid[ib] ||
-            !valid[ic]) {
-            st.triangles_rejected++;
-            continue;
+    /* Each chunk writes its pieces into its own region, sized for the worst
+     * case (a clipped triangle yields up to 8 pieces), so the regions read
+     * in chunk order are the triangles in submission order. */
+    size_t tri_total = 0;
+    for (int c = 0; c < ntc; c++) {
+        geo_chunk *g = &gchunks[c];
+        memset(g, 0, sizeof *g);
+        g->first = c * TRIANGLE_CHUNK;
+        g->count = nt - g->first < TRIANGLE_CHUNK ? nt - g->first : TRIANGLE_CHUNK;
+        size_t cap = (size_t)g->count;
+        for (int i = g->first; i < g->first + g->count; i++) {
+            uint32_t ia = mesh->indices[3 * i], ib = mesh->indices[3 * i + 1], ic = mesh->indices[3 * i + 2];
+            if (ia < (uint32_t)nv && ib < (uint32_t)nv && ic < (uint32_t)nv && (gj.gcode[ia] | gj.gcode[ib] | gj.gcode[ic]))
+                cap += SR__MAX_CLIP_VERTS - 3;
         }
-        const sr__vtx *tv[3] = {&verts[ia], &verts[ib], &verts[ic]};
-        if (code[ia] & code[ib] & code[ic]) {
-            st.triangles_outside++;
-            continue;
-        }
-        unsigned ga = gcode[ia], gb = gcode[ib], gc = gcode[ic];
-        sr__vtx poly[SR__MAX_CLIP_VERTS];
-        const sr__vtx *pv[SR__MAX_CLIP_VERTS];
-        int np = 3;
-        if (ga | gb | gc) {
-            st.triangles_clipped++;
-            sr__vtx in[3] = {*tv[0], *tv[1], *tv[2]};
-            np = sr__clip_polygon(in, 3, nvar, ga | gb | gc, gx, gy, poly);
-            if (np < 3) {
-                st.triangles_outside++;
-                continue;
-            }
-            for (int k = 0; k < np; k++) pv[k] = &poly[k];
-        } else {
-            for (int k = 0; k < 3; k++) pv[k] = tv[k];
-        }
-        sr_vec3 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
-        bool have_color = !s->face_lighting;
-        sr_vec3 tri_color = draw_color;
-        for (int k = 1; k + 1 < np; k++) {
-            if (ntris == tri_cap) {
-                size_t cap = tri_cap ? tri_cap * 2 : (size_t)nt + 16;
-                size_t bytes;
-                if (!sr__mul_size(cap, sizeof(sr__tri), &bytes) || !(tris = sr__scratch(ctx, SLOT_TRIS, bytes)))
-                    return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for triangles");
-                tri_cap = cap;
-            }
-            sr__tri *t = &tris[ntris];
-            int res = sr__setup_triangle(pv[0], pv[k], pv[k + 1], nvar, fb->width, fb->height, s->subpixel_bits,
-                                         s->draw.cull, s->front_cw, s->perspective, t);
-            if (res == SR__SETUP_CULLED) {
-                st.triangles_culled++;
-                if (s->draw.probe) report_culled(s, fb, pv, np, nvar, i, fn);
-                break; /* the pieces of one triangle all face the same way */
-            }
-            if (res == SR__SETUP_DEGENERATE) {
-                if (np == 3) st.triangles_degenerate++;
-                continue;
-            }
-            if (res == SR__SETUP_EMPTY) continue;
-            if (!have_color) {
-                /* flat: light once per source triangle, at its centroid */
-                sr_vec3 cen = sr_vec3_scale(sr_vec3_add(eye[ia], sr_vec3_add(eye[ib], eye[ic])), 1.0f / 3.0f);
-                sr_vec3 T = sr__tangent_from_normal(fn);
-                tri_color = sr__shade(&s->shader, cen, fn, T, sr_vec3_cross(fn, T), sr_v2(0, 0), &fc, NULL);
-                st.faces_lit++;
-                have_color = true;
-            }
-            t->flat_color = tri_color;
-            t->face_normal = fn;
-            t->source = i;
-            t->vid[0] = ia;
-            t->vid[1] = ib;
-            t->vid[2] = ic;
-            t->clipped = np > 3 || (ga | gb | gc) != 0;
-            ntris++;
-            st.triangles_rasterized++;
-        }
+        g->out_start = tri_total;
+        tri_total += cap;
     }
+    size_t tri_bytes;
+    if (!sr__mul_size(tri_total ? tri_total : 1, sizeof(sr__tri), &tri_bytes))
+        return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: triangle buffer size overflows");
+    gj.tris = sr__scratch(ctx, SLOT_TRIS, tri_bytes);
+    if (!gj.tris) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for triangles");
+    if (serial)
+        for (int c = 0; c < ntc; c++) geo_chunk_run(&gj, c);
+    else
+        sr__parallel_for(ctx, ntc, geo_chunk_run, &gj);
+    size_t ntris = 0;
+    for (int c = 0; c < ntc; c++) {
+        const geo_chunk *g = &gchunks[c];
+        st.triangles_rejected += g->st.triangles_rejected;
+        st.triangles_outside += g->st.triangles_outside;
+        st.triangles_clipped += g->st.triangles_clipped;
+        st.triangles_culled += g->st.triangles_culled;
+        st.triangles_degenerate += g->st.triangles_degenerate;
+        st.triangles_rasterized += g->st.triangles_rasterized;
+        st.faces_lit += g->st.faces_lit;
+        add_counters(&fc, &g->counters);
+        ntris += g->out_count;
+    }
+    sr__tri *tris = gj.tris;
+    const sr__vtx *verts = gj.verts;
+    const sr_vec3 *eye = gj.eye;
 
     /* ---- coverage, fragments, output ---- */
     sr__raster_state rs;
@@ -246,10 +361,9 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     if (rs.probe) {
         /* one pixel, the same arithmetic: see sr_probe in render.h */
         if (rs.probe->x >= 0 && rs.probe->y >= 0 && rs.probe->x < fb->width && rs.probe->y < fb->height)
-            for (size_t i = 0; i < ntris; i++) sr__raster_probe(&rs, &tris[i], &total);
+            FOR_EACH_TRI(gchunks, ntc, i) sr__raster_probe(&rs, &tris[i], &total);
     } else if (ctx->threads <= 1 || ntiles <= 1 || ntris == 0) {
-        for (size_t i = 0; i < ntris; i++)
-            sr__raster_triangle(&rs, &tris[i], 0, 0, fb->width - 1, fb->height - 1, &total);
+        FOR_EACH_TRI(gchunks, ntc, i) sr__raster_triangle(&rs, &tris[i], 0, 0, fb->width - 1, fb->height - 1, &total);
     } else {
         /* bin: count per tile, prefix sums, fill in submission order */
         size_t start_bytes = (((size_t)ntiles + 1) * sizeof(uint32_t) + 15) & ~(size_t)15;
@@ -258,7 +372,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         sr__raster_counts *tile_counts = (sr__raster_counts *)((uint8_t *)start + start_bytes);
         memset(start, 0, start_bytes);
         uint64_t refs = 0;
-        for (size_t i = 0; i < ntris; i++) {
+        FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
             for (int ty = t->y0 / SR__TILE_SIZE; ty <= t->y1 / SR__TILE_SIZE; ty++)
                 for (int tx = t->x0 / SR__TILE_SIZE; tx <= t->x1 / SR__TILE_SIZE; tx++) {
@@ -272,7 +386,8 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         if (!bins) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for tile bins");
         uint32_t *fill = (uint32_t *)tile_counts; /* reuse as cursors before counting */
         for (int t = 0; t < ntiles; t++) fill[t] = start[t];
-        for (size_t i = 0; i < ntris; i++) {
+        if (tri_total > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many triangles");
+        FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
             for (int ty = t->y0 / SR__TILE_SIZE; ty <= t->y1 / SR__TILE_SIZE; ty++)
                 for (int tx = t->x0 / SR__TILE_SIZE; tx <= t->x1 / SR__TILE_SIZE; tx++)
