@@ -140,10 +140,12 @@ bench: $(BENCH_BIN)
 #       (llvmpipe, llvmpipe LP_NUM_THREADS=0, softpipe) measured beside ours; installs
 #       libosmesa6-dev with apt-get when root. Not part of `make bench`, which must
 #       build without Mesa: the program lives in tests/bench/osmesa/.
+#   make bench-profile  perf and callgrind profiles of the reference scene
+#       (tests/bench/profile_speed.sh) into out/bench/profile_*.txt
 BENCH_SUPPORT := $(sort $(wildcard tests/bench/support/*.c))
 OSMESA_HEADER := /usr/include/GL/osmesa.h
 BENCH_ARGS ?=
-.PHONY: bench-speed bench-osmesa deps-osmesa
+.PHONY: bench-speed bench-osmesa bench-profile deps-osmesa
 
 $(BUILD)/bench/bench_speed: tests/bench/bench_speed.c $(BENCH_SUPPORT) $(STATIC)
 	@mkdir -p $(@D)
@@ -165,6 +167,9 @@ bench-speed: $(BUILD)/bench/bench_speed
 bench-osmesa: $(BUILD)/bench/bench_osmesa
 	@mkdir -p out/bench
 	$(BUILD)/bench/bench_osmesa out/bench $(BENCH_ARGS)
+
+bench-profile:
+	tests/bench/profile_speed.sh out/bench
 # ---- end issue 9 ----
 
 install: lib $(if $(CLI_SRC),$(CLI))

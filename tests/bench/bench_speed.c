@@ -3,6 +3,8 @@
  * (clear + draw) with a monotonic clock, and reports medians.
  *
  *   build/bench/bench_speed [OUTDIR] [--quick]      (default OUTDIR out/bench)
+ *   build/bench/bench_speed --scene SHADING THREADS FRAMES
+ *       just the reference scene, FRAMES frames (for perf / callgrind)
  * --quick: 15 frames per configuration instead of 60, smaller time budgets,
  * and the curves stop at 2048 square, ~256k triangles and 16 lights.
  *
@@ -435,9 +437,35 @@ static void plots(const opts *o)
     else printf("\nplots: %s/speed_*.png\n", o->out);
 }
 
+/* --scene: the reference scene alone, for a profiler */
+static int scene_only(const char *shading, int threads, int frames)
+{
+    sr_shading sh = SR_SHADING_COUNT;
+    for (int s = 0; s < 3; s++)
+        if (!strcmp(shading, rs_shading_name(SHADINGS[s]))) sh = SHADINGS[s];
+    if (sh == SR_SHADING_COUNT || threads < 1 || threads > MAX_THREADS || frames < 1 || frames > MAX_SAMPLES) {
+        fprintf(stderr, "bench_speed --scene flat|gouraud|phong THREADS(1..%d) FRAMES(1..%d)\n", MAX_THREADS,
+                MAX_SAMPLES);
+        return 2;
+    }
+    for (int t = 1; t <= MAX_THREADS; t++)
+        if (sr_context_create(&(sr_context_desc){.threads = t}, &g_ctx[t])) return 1;
+    sr_mesh *mesh = sphere(RS_STACKS, RS_SLICES);
+    static run u;
+    run_init(&u, shading, threads, RS_SIZE, mesh, sh, 1);
+    measure(&u, 1, frames, 0.0, 1);
+    printf("%s, %d thread(s), %d frames: median %.3f ms, cpu %.3f ms\n", shading, threads, u.n, u.median,
+           u.cpu_median);
+    run_free(&u);
+    sr_mesh_destroy(mesh);
+    for (int t = 1; t <= MAX_THREADS; t++) sr_context_destroy(g_ctx[t]);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     opts o = {.out = "out/bench", .frames = 60, .budget_ms = 1500.0};
+    if (argc == 5 && !strcmp(argv[1], "--scene")) return scene_only(argv[2], atoi(argv[3]), atoi(argv[4]));
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick")) o.quick = true;
         else if (argv[i][0] != '-') o.out = argv[i];
