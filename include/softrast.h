@@ -17,6 +17,7 @@
 #include "softrast/render.h"
 #include "softrast/plan.h"
 #include "softrast/image.h"
+#include "softrast/polygon.h"
 #include "softrast/accuracy.h"
 
 #endif
