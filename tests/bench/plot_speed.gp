@@ -29,6 +29,8 @@ plot rows(f, sel(2,"gouraud",3,1)) using 9:5 with linespoints title "Gouraud, 1 
      rows(f, sel(2,"gouraud",3,2)) using 9:5 with linespoints title "Gouraud, 2 threads", \
      rows(f, sel(2,"phong",3,1)) using 9:5 with linespoints title "Phong, 1 thread", \
      rows(f, sel(2,"phong",3,2)) using 9:5 with linespoints title "Phong, 2 threads", \
+     rows(f, sel(2,"gouraud",3,1)) using 9:8 with linespoints dashtype 3 title "Gouraud, 1 thread, CPU ms", \
+     rows(f, sel(2,"phong",3,1)) using 9:8 with linespoints dashtype 3 title "Phong, 1 thread, CPU ms", \
      [gx/300:gx] gy*x/gx with lines dashtype 2 lc rgb "gray" title "proportional to pixels"
 
 # ---- time against triangle count ----
@@ -42,16 +44,22 @@ plot rows(f, sel(3,"gouraud",4,1)) using 2:6 with linespoints title "Gouraud, 1 
      rows(f, sel(3,"gouraud",4,2)) using 2:6 with linespoints title "Gouraud, 2 threads", \
      rows(f, sel(3,"phong",4,1)) using 2:6 with linespoints title "Phong, 1 thread", \
      rows(f, sel(3,"phong",4,2)) using 2:6 with linespoints title "Phong, 2 threads", \
+     rows(f, sel(3,"gouraud",4,1)) using 2:9 with linespoints dashtype 3 title "Gouraud, 1 thread, CPU ms", \
+     rows(f, sel(3,"phong",4,1)) using 2:9 with linespoints dashtype 3 title "Phong, 1 thread, CPU ms", \
      [gx/1000:gx] gy*x/gx with lines dashtype 2 lc rgb "gray" title "proportional to triangles"
 
 # ---- time against light count ----
 set output dir."/speed_lights.png"
-set title "softrast: reference scene with 1..64 point lights, 1 thread: median ms per frame"
+set title "softrast: reference scene with 1..64 point lights, 1 thread: median ms per frame (log-log)"
 set xlabel "point lights"
 f = dir."/speed_lights.csv"
-plot rows(f, '$2=="flat"') using 1:5 with linespoints title "flat", \
-     rows(f, '$2=="gouraud"') using 1:5 with linespoints title "Gouraud", \
-     rows(f, '$2=="phong"') using 1:5 with linespoints title "Phong"
+set logscale xy 2
+plot rows(f, '$2=="flat"') using 1:5 with linespoints lc 1 title "flat", \
+     rows(f, '$2=="gouraud"') using 1:5 with linespoints lc 2 title "Gouraud", \
+     rows(f, '$2=="phong"') using 1:5 with linespoints lc 3 title "Phong", \
+     rows(f, '$2=="flat"') using 1:8 with linespoints lc 1 dashtype 3 title "flat, CPU ms", \
+     rows(f, '$2=="gouraud"') using 1:8 with linespoints lc 2 dashtype 3 title "Gouraud, CPU ms", \
+     rows(f, '$2=="phong"') using 1:8 with linespoints lc 3 dashtype 3 title "Phong, CPU ms"
 
 # ---- time against thread count ----
 unset logscale

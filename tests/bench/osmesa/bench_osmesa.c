@@ -352,6 +352,7 @@ typedef struct result {
     bool ok;
     double gl_ms[2];        /* flat, Gouraud */
     double ours_ms[3][3];   /* [shading][threads] */
+    double gl_cpu[2], ours_cpu[3][3]; /* process CPU ms per frame */
     int gl_frames[2];
     diff d[3];
 } result;
@@ -400,9 +401,12 @@ static int parent(const char *self, const char *out, bool quick)
                     if (!strcmp(sh, rs_shading_name(SHADINGS[q]))) s = q;
                 if (s < 0) continue;
                 fprintf(csv, "%s,%s,%s,%d,%d,%.4f,%.4f,%.4f,%.4f\n", drv, sh, who, thr, frames, med, p10, p90, cpu);
-                if (!strcmp(who, "softrast")) res[k].ours_ms[s][thr] = med;
-                else if (s < 2) {
+                if (!strcmp(who, "softrast") && thr >= 1 && thr <= 2) {
+                    res[k].ours_ms[s][thr] = med;
+                    res[k].ours_cpu[s][thr] = cpu;
+                } else if (s < 2) {
                     res[k].gl_ms[s] = med;
+                    res[k].gl_cpu[s] = cpu;
                     res[k].gl_frames[s] = frames;
                 }
                 printf("  %-11s %-8s %-9s %8.3f ms (p10 %.3f, p90 %.3f; cpu %.3f ms; %d frames)\n", who, sh,
@@ -441,6 +445,19 @@ static int parent(const char *self, const char *out, bool quick)
             printf("  %-28s %-8s %9.3f %11.3f %11.3f %9.2f %9.2f%s\n", DRIVERS[k].what, rs_shading_name(SHADINGS[s]), gl,
                    res[k].ours_ms[s][1], res[k].ours_ms[s][2], gl / res[k].ours_ms[s][1], gl / res[k].ours_ms[s][2],
                    s == 2 ? "  (vs Mesa smooth)" : "");
+        }
+    }
+    printf("\n  the same in CPU ms per frame (all of the process's threads; on a loaded machine wall time also\n"
+           "  counts waiting for a core, CPU time does not):\n");
+    printf("  %-28s %-8s %9s %11s %11s %9s %9s\n", "Mesa driver", "shading", "Mesa cpu", "softrast 1t", "softrast 2t",
+           "ratio 1t", "ratio 2t");
+    for (int k = 0; k < NDRIVERS; k++) {
+        if (!res[k].ok) continue;
+        for (int s = 0; s < 3; s++) {
+            double gl = res[k].gl_cpu[s == 0 ? 0 : 1];
+            printf("  %-28s %-8s %9.3f %11.3f %11.3f %9.2f %9.2f\n", DRIVERS[k].what, rs_shading_name(SHADINGS[s]), gl,
+                   res[k].ours_cpu[s][1], res[k].ours_cpu[s][2], gl / res[k].ours_cpu[s][1],
+                   gl / res[k].ours_cpu[s][2]);
         }
     }
     if (res[0].ok && res[1].ok) {
