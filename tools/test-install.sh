@@ -21,7 +21,7 @@ if ! command -v pkg-config >/dev/null 2>&1; then
     fi
 fi
 # A clean make: not the sanitizer build a parent `make test SAN=1` passes down.
-env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s install PREFIX="$prefix" >"$dir/install.log" 2>&1 ||
+env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL -u SAN make -s install SAN=0 PREFIX="$prefix" >"$dir/install.log" 2>&1 ||
     { cat "$dir/install.log" >&2; echo "test-install: make install failed" >&2; exit 1; }
 for f in include/softrast.h include/softrast/scene_file.h lib/libsoftrast.a lib/libsoftrast.so \
          lib/libsoftrast.so.1 lib/pkgconfig/softrast.pc bin/softrast; do
