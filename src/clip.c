@@ -32,6 +32,8 @@ static float plane_distance(sr_vec4 c, int plane, float gx, float gy)
 static const unsigned plane_bit[7] = {SR__CLIP_W, SR__CLIP_NEAR, SR__CLIP_FAR, SR__CLIP_LEFT,
                                       SR__CLIP_RIGHT, SR__CLIP_BOTTOM, SR__CLIP_TOP};
 
+float sr__guard_band(int size) { return 2.0f * 524288.0f / (float)size - 1.0f; }
+
 unsigned sr__clip_outcode(sr_vec4 c, float gx, float gy)
 {
     /* the same distances as plane_distance; a NaN distance counts as out */

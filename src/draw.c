@@ -17,8 +17,6 @@
 
 enum { SLOT_SETUP, SLOT_VERTS, SLOT_TRIS, SLOT_BINS, SLOT_TILES, SLOT_COUNTS };
 
-/* Guard band: |x_ndc| <= g keeps |x_pixels| below 2^19 (setup.c ranges). */
-static float guard_band(int size) { return 2.0f * 524288.0f / (float)size - 1.0f; }
 
 static void add_counters(sr__counters *a, const sr__counters *b)
 {
@@ -256,8 +254,8 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     gj.valid = vmem + (size_t)nv * (sizeof(sr__vtx) + sizeof(sr_vec3));
     gj.code = gj.valid + nv;
     gj.gcode = gj.code + nv; /* outcodes: frustum, guard band */
-    gj.gx = guard_band(fb->width);
-    gj.gy = guard_band(fb->height);
+    gj.gx = sr__guard_band(fb->width);
+    gj.gy = sr__guard_band(fb->height);
     gj.nvar = nvar;
     gj.vchunks = vchunks;
     gj.gchunks = gchunks;

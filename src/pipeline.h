@@ -157,6 +157,34 @@ enum {
 unsigned sr__clip_outcode(sr_vec4 c, float guard_x, float guard_y);
 int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float guard_x, float guard_y, sr__vtx *out);
 
+/* clip.c: the guard band |x_ndc| <= g for a viewport `size` pixels wide,
+ * chosen so |x_pixels| stays below 2^19 (the fixed-point range of setup.c). */
+float sr__guard_band(int size);
+
+/* setup.c: a window coordinate in fixed point with `bits` fractional bits
+ * (round half away from zero, NaN-safe clamp to +-(2^27 - 1)); every path
+ * that rasterises must snap with this one function so shared edges agree. */
+int64_t sr__snap(float v, int bits);
+int64_t sr__floor_div(int64_t a, int64_t b); /* b > 0 */
+
+/* The output of one pixel: clamp to [0, 1] (NaN -> 0), 8-bit by the
+ * library's rule, alpha 255, and the float target when there is one. */
+static inline void sr__write_pixel(sr_framebuffer *fb, size_t idx, sr_vec3 c)
+{
+    float r = sr__sat(c.x), g = sr__sat(c.y), b = sr__sat(c.z);
+    uint8_t *p = fb->rgba8 + idx * 4;
+    p[0] = sr__unorm8(r);
+    p[1] = sr__unorm8(g);
+    p[2] = sr__unorm8(b);
+    p[3] = 255;
+    if (fb->color) {
+        float *f = fb->color + idx * 3;
+        f[0] = r;
+        f[1] = g;
+        f[2] = b;
+    }
+}
+
 /* setup.c: 0 on success, else the reason the triangle produced nothing. */
 enum { SR__SETUP_OK = 0, SR__SETUP_CULLED, SR__SETUP_DEGENERATE, SR__SETUP_EMPTY };
 int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, int nvar,

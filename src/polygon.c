@@ -48,46 +48,7 @@ enum { SLOT_SETUP, SLOT_VERTS, SLOT_ROWS };
  * at most SR_POLYGON_MAX_VERTICES. */
 #define MAXC SR_POLYGON_MAX_VERTICES
 
-/* Guard band, as draw.c: |x_ndc| <= g keeps |x_pixels| below 2^19. */
-static float guard_band(int size) { return 2.0f * 524288.0f / (float)size - 1.0f; }
-
-/* The snap of setup.c (it must be bit-identical for shared edges to match
- * the triangle path): round to nearest, NaN-safe clamp before converting. */
-#define SNAP_LIMIT 134217727.0f /* 2^27 - 1 */
-static int64_t snap(float v, int bits)
-{
-    float s = roundf(v * (float)(1 << bits));
-    if (!(s > -SNAP_LIMIT)) s = -SNAP_LIMIT;
-    if (!(s < SNAP_LIMIT)) s = SNAP_LIMIT;
-    return (int64_t)s;
-}
-
-static int64_t floor_div(int64_t a, int64_t b) /* b > 0 */
-{
-    int64_t q = a / b;
-    if ((a % b != 0) && (a < 0)) q--;
-    return q;
-}
-static int64_t ceil_div(int64_t a, int64_t b) { return -floor_div(-a, b); } /* b > 0 */
-
-static inline float clamp01(float x) { return fminf(fmaxf(x, 0.0f), 1.0f); }
-
-/* The output convention of raster.c: clamp, sr_unorm8, float target. */
-static void write_color(sr_framebuffer *fb, size_t idx, sr_vec3 c)
-{
-    float r = clamp01(c.x), g = clamp01(c.y), b = clamp01(c.z);
-    uint8_t *p = fb->rgba8 + idx * 4;
-    p[0] = sr_unorm8(r);
-    p[1] = sr_unorm8(g);
-    p[2] = sr_unorm8(b);
-    p[3] = 255;
-    if (fb->color) {
-        float *f = fb->color + idx * 3;
-        f[0] = r;
-        f[1] = g;
-        f[2] = b;
-    }
-}
+static int64_t ceil_div(int64_t a, int64_t b) { return -sr__floor_div(-a, b); } /* b > 0 */
 
 /* One corner after projection and snapping. */
 typedef struct corner {
@@ -203,7 +164,7 @@ static void emit(pctx *p, int x, int y, const float *a)
     p->passed++;
     if (p->depth_write) fb->depth[idx] = z;
     if (p->constant) {
-        write_color(fb, idx, p->color);
+        sr__write_pixel(fb, idx, p->color);
         return;
     }
     float var[SR__MAX_VARYINGS];
@@ -212,9 +173,9 @@ static void emit(pctx *p, int x, int y, const float *a)
     p->varyings += (uint64_t)p->nvar;
     const sr_plan *pl = &p->s->plan;
     if (pl->off_color >= 0)
-        write_color(fb, idx, sr_v3(var[pl->off_color], var[pl->off_color + 1], var[pl->off_color + 2]));
+        sr__write_pixel(fb, idx, sr_v3(var[pl->off_color], var[pl->off_color + 1], var[pl->off_color + 2]));
     else
-        write_color(fb, idx, phong_pixel(p, var));
+        sr__write_pixel(fb, idx, phong_pixel(p, var));
 }
 
 /* Rasterises one projected face: rows, or (rowbuf != NULL) columns, where
@@ -307,8 +268,8 @@ static bool project(const sr__draw_setup *s, const sr__vtx *const *v, int n, int
         float fx = (xn * 0.5f + 0.5f) * (float)width;
         float fy = (0.5f - yn * 0.5f) * (float)height;
         corner *c = &f->c[i];
-        c->X = snap(fx, bits);
-        c->Y = snap(fy, bits);
+        c->X = sr__snap(fx, bits);
+        c->Y = sr__snap(fy, bits);
         float q = s->perspective ? iw : 1.0f;
         c->a[0] = v[i]->clip.z * iw;
         c->a[1] = q;
@@ -334,8 +295,8 @@ static bool project(const sr__draw_setup *s, const sr__vtx *const *v, int n, int
         if (f->c[i].Y < miny) miny = f->c[i].Y;
         if (f->c[i].Y > maxy) maxy = f->c[i].Y;
     }
-    int64_t bx0 = ceil_div(minx - f->half, f->one), bx1 = floor_div(maxx - f->half, f->one);
-    int64_t by0 = ceil_div(miny - f->half, f->one), by1 = floor_div(maxy - f->half, f->one);
+    int64_t bx0 = ceil_div(minx - f->half, f->one), bx1 = sr__floor_div(maxx - f->half, f->one);
+    int64_t by0 = ceil_div(miny - f->half, f->one), by1 = sr__floor_div(maxy - f->half, f->one);
     f->x0 = (int)(bx0 < 0 ? 0 : bx0);
     f->y0 = (int)(by0 < 0 ? 0 : by0);
     f->x1 = (int)(bx1 > width - 1 ? width - 1 : bx1);
@@ -422,7 +383,7 @@ sr_result sr_draw_polygons(sr_context *ctx, sr_framebuffer *fb, const sr_scene *
                          ? s->material.diffuse
                          : sr__shade(&s->shader, sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0), sr_v3(0, 0, 0),
                                      sr_v2(0, 0), &p.sc, NULL);
-    const float gx = guard_band(fb->width), gy = guard_band(fb->height);
+    const float gx = sr__guard_band(fb->width), gy = sr__guard_band(fb->height);
     face *f = sr__malloc(ctx, sizeof *f);
     uint32_t *seq = NULL;
     if (whole && nv > 0) {

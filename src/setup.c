@@ -16,7 +16,7 @@
 
 #define SR__SNAP_LIMIT 134217727.0f /* 2^27 - 1 */
 
-static int64_t snap(float v, int bits)
+int64_t sr__snap(float v, int bits)
 {
     float s = v * (float)(1 << bits);
     /* NaN-safe clamp before the conversion (out of range is UB) */
@@ -27,7 +27,7 @@ static int64_t snap(float v, int bits)
     return (int64_t)((double)s + (s >= 0.0f ? 0.5 : -0.5));
 }
 
-static int64_t floor_div(int64_t a, int64_t b) /* b > 0 */
+int64_t sr__floor_div(int64_t a, int64_t b) /* b > 0 */
 {
     int64_t q = a / b;
     if ((a % b != 0) && (a < 0)) q--;
@@ -47,8 +47,8 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
         fy[i] = (0.5f - yn * 0.5f) * (float)height;
         z[i] = v[i]->clip.z * iw;
         q[i] = iw;
-        X[i] = snap(fx[i], bits);
-        Y[i] = snap(fy[i], bits);
+        X[i] = sr__snap(fx[i], bits);
+        Y[i] = sr__snap(fy[i], bits);
     }
     int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
     if (area2 == 0) return SR__SETUP_DEGENERATE;
@@ -79,8 +79,8 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
         if (sy[i] < miny) miny = sy[i];
         if (sy[i] > maxy) maxy = sy[i];
     }
-    int64_t bx0 = floor_div(minx - half + one - 1, one), bx1 = floor_div(maxx - half, one);
-    int64_t by0 = floor_div(miny - half + one - 1, one), by1 = floor_div(maxy - half, one);
+    int64_t bx0 = sr__floor_div(minx - half + one - 1, one), bx1 = sr__floor_div(maxx - half, one);
+    int64_t by0 = sr__floor_div(miny - half + one - 1, one), by1 = sr__floor_div(maxy - half, one);
     if (bx0 < 0) bx0 = 0;
     if (by0 < 0) by0 = 0;
     if (bx1 > width - 1) bx1 = width - 1;
