@@ -119,16 +119,42 @@ static sr_framebuffer *fb_new(sr_context *ctx)
     return fb;
 }
 
+/* Each test gets a fresh context, a cleared framebuffer and the scene. */
+typedef struct fixture {
+    sr_context *ctx;
+    sr_framebuffer *fb;
+    sr_scene sc;
+    sr_light lights[2];
+} fixture;
+
+static int fx_setup(void **state)
+{
+    fixture *fx = calloc(1, sizeof *fx);
+    if (!fx) return -1;
+    fx->ctx = ts_context();
+    fx->fb = fb_new(fx->ctx);
+    test_scene(&fx->sc, fx->lights);
+    *state = fx;
+    return 0;
+}
+
+static int fx_teardown(void **state)
+{
+    fixture *fx = *state;
+    sr_framebuffer_destroy(fx->fb);
+    sr_context_destroy(fx->ctx);
+    free(fx);
+    return 0;
+}
+
 /* Every pixel of a lit sphere: covered exactly where the ray hits, colour
  * and depth equal to the formula at the analytic point. */
 static void sphere_matches_formula(void **state)
 {
-    (void)state;
-    sr_context *ctx = ts_context();
-    sr_framebuffer *fb = fb_new(ctx);
-    sr_scene sc;
-    sr_light lights[2];
-    test_scene(&sc, lights);
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb;
+    sr_scene sc = fx->sc;
     sr_material m = test_material();
     /* the sphere is placed by the model matrix: scale then translate */
     sr_mat4 model = sr_mat4_mul(sr_mat4_translate(sr_v3((float)sphere_c.x, (float)sphere_c.y, (float)sphere_c.z)),
@@ -167,20 +193,16 @@ static void sphere_matches_formula(void **state)
     assert_true(covered > 300);
     assert_int_equal((int)st.passed, covered);
     assert_int_equal((int)st.rays, W * H);
-    sr_framebuffer_destroy(fb);
-    sr_context_destroy(ctx);
 }
 
 /* The brightest reference pixel sits where the half vector of the point
  * light is the normal: a highlight exists and is where theory puts it. */
 static void sphere_highlight_position(void **state)
 {
-    (void)state;
-    sr_context *ctx = ts_context();
-    sr_framebuffer *fb = fb_new(ctx);
-    sr_scene sc;
-    sr_light lights[2];
-    test_scene(&sc, lights);
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb;
+    sr_scene sc = fx->sc;
     sc.light_count = 1;
     sr_material m = test_material();
     sr_draw_desc d = {.model = sr_mat4_translate(sr_v3((float)sphere_c.x, (float)sphere_c.y, (float)sphere_c.z)),
@@ -207,8 +229,6 @@ static void sphere_highlight_position(void **state)
             if (dot(N, Hh) > best_cos) best_cos = dot(N, Hh), ex = x, ey = y;
         }
     assert_true(abs(bx - ex) <= 1 && abs(by - ey) <= 1);
-    sr_framebuffer_destroy(fb);
-    sr_context_destroy(ctx);
 }
 
 /* Torus depth against sphere tracing its signed distance field (an
@@ -221,12 +241,10 @@ static double torus_sdf(v3d p, double R, double r)
 
 static void torus_depth_matches_sphere_tracing(void **state)
 {
-    (void)state;
-    sr_context *ctx = ts_context();
-    sr_framebuffer *fb = fb_new(ctx);
-    sr_scene sc;
-    sr_light lights[2];
-    test_scene(&sc, lights);
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb;
+    sr_scene sc = fx->sc;
     sr_material m = test_material();
     /* tilted towards the camera so the hole and both tube sides show */
     float tilt = 0.9f;
@@ -269,20 +287,17 @@ static void torus_depth_matches_sphere_tracing(void **state)
         }
     assert_true(covered > 200);
     assert_true(holes > 200);
-    sr_framebuffer_destroy(fb);
-    sr_context_destroy(ctx);
 }
 
 /* A plane seen from above at an angle, lit by a directional light only:
  * diffuse is the same everywhere; the covered region is the rectangle. */
 static void plane_and_cylinder(void **state)
 {
-    (void)state;
-    sr_context *ctx = ts_context();
-    sr_framebuffer *fb = fb_new(ctx);
-    sr_scene sc;
-    sr_light lights[2];
-    test_scene(&sc, lights);
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb;
+    sr_scene sc = fx->sc;
+    sr_light *lights = fx->lights;
     lights[1].specular = sr_v3(0, 0, 0);
     sc.lights = &lights[1];
     sc.light_count = 1;
@@ -332,20 +347,16 @@ static void plane_and_cylinder(void **state)
     int inner = ts_count_not(fb, 0, 0, 0);
     assert_int_equal(outer, 0);
     assert_true(inner > 100);
-    sr_framebuffer_destroy(fb);
-    sr_context_destroy(ctx);
 }
 
 /* The depth test against what is already there: a second, nearer sphere
  * wins where it covers; a farther one is hidden. */
 static void depth_test_between_shapes(void **state)
 {
-    (void)state;
-    sr_context *ctx = ts_context();
-    sr_framebuffer *fb = fb_new(ctx);
-    sr_scene sc;
-    sr_light lights[2];
-    test_scene(&sc, lights);
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb;
+    sr_scene sc = fx->sc;
     sr_material m = test_material();
     sr_shape s = {.kind = SR_SHAPE_SPHERE, .radius = 1.0f};
     sr_draw_desc d = {.model = sr_mat4_translate(sr_v3(0.0f, 0.0f, -4.0f)), .material = &m};
@@ -360,8 +371,6 @@ static void depth_test_between_shapes(void **state)
     assert_int_equal(sr_reference_draw(ctx, fb, &sc, &d, &s, &st), SR_OK);
     assert_true(fb->depth[(H / 2) * W + W / 2] > centre);
     assert_int_equal((int)st.passed, (int)st.hits);
-    sr_framebuffer_destroy(fb);
-    sr_context_destroy(ctx);
 }
 
 /* Convergence on the specular scene of the benchmark (accuracy_scene.c,
@@ -440,12 +449,10 @@ static void convergence(void **state)
 
 static void errors(void **state)
 {
-    (void)state;
-    sr_context *ctx = ts_context();
-    sr_framebuffer *fb = fb_new(ctx);
-    sr_scene sc;
-    sr_light lights[2];
-    test_scene(&sc, lights);
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb;
+    sr_scene sc = fx->sc;
     sr_draw_desc d = {.model = sr_mat4_translate(sr_v3(0.0f, 0.0f, -4.0f))};
     sr_shape s = {.kind = SR_SHAPE_SPHERE, .radius = 1.0f};
     assert_int_equal(sr_reference_draw(NULL, fb, &sc, &d, &s, NULL), SR_ERR_NULL);
@@ -482,20 +489,18 @@ static void errors(void **state)
     assert_int_equal(sr_reference_draw(ctx, ffb, &sc, &d, &s, NULL), SR_ERR_INVALID); /* other context */
     sr_framebuffer_destroy(ffb);
     sr_context_destroy(fctx);
-    sr_framebuffer_destroy(fb);
-    sr_context_destroy(ctx);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(sphere_matches_formula),
-        cmocka_unit_test(sphere_highlight_position),
-        cmocka_unit_test(torus_depth_matches_sphere_tracing),
-        cmocka_unit_test(plane_and_cylinder),
-        cmocka_unit_test(depth_test_between_shapes),
+        cmocka_unit_test_setup_teardown(sphere_matches_formula, fx_setup, fx_teardown),
+        cmocka_unit_test_setup_teardown(sphere_highlight_position, fx_setup, fx_teardown),
+        cmocka_unit_test_setup_teardown(torus_depth_matches_sphere_tracing, fx_setup, fx_teardown),
+        cmocka_unit_test_setup_teardown(plane_and_cylinder, fx_setup, fx_teardown),
+        cmocka_unit_test_setup_teardown(depth_test_between_shapes, fx_setup, fx_teardown),
         cmocka_unit_test(convergence),
-        cmocka_unit_test(errors),
+        cmocka_unit_test_setup_teardown(errors, fx_setup, fx_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
