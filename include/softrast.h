@@ -19,5 +19,6 @@
 #include "softrast/image.h"
 #include "softrast/polygon.h"
 #include "softrast/accuracy.h"
+#include "softrast/scene_file.h"
 
 #endif
