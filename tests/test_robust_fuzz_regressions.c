@@ -1,0 +1,94 @@
+/* test_robust_fuzz_regressions.c: every input the fuzzers found a bug
+ * with, replayed (issue 8, docs/robustness.md).
+ *
+ * The fuzz targets' own checks are linked in (the tests/fuzz sources, compiled
+ * here without libFuzzer: each exposes LLVMFuzzerTestOneInput, renamed per
+ * target below) and run on every file in tests/fuzz/regressions/<target>/
+ * and on the seed corpora tests/fuzz/corpus/<target>/. A target signals a
+ * violation with abort(), which cmocka reports as a failed test. Expected
+ * outcome: every file passes, i.e. the bug each one found stays fixed:
+ *   pipeline/nan-depth-clip-overflow   clip coordinates near FLT_MAX made
+ *       the float clipper compute inf/inf: NaN depth
+ *   pipeline/inf-depth-float-clipper   the float clipper lost the
+ *       intersection of a far vertex: inf depth
+ * Both are fixed twice over: vertex.c rejects coordinates beyond 2^64, and
+ * clip.c computes distances and intersections in double (either alone
+ * passes these files; before both, they aborted).
+ */
+#include <dirent.h>
+#include <stdio.h>
+#include <string.h>
+#include "support.h"
+
+#define LLVMFuzzerTestOneInput fuzz_pipeline_one
+#include "fuzz/fuzz_pipeline.c"
+#undef LLVMFuzzerTestOneInput
+#define LLVMFuzzerTestOneInput fuzz_ppm_one
+#define counting fuzz_ppm_counting
+#define counting_alloc fuzz_ppm_counting_alloc
+#include "fuzz/fuzz_ppm.c"
+#undef LLVMFuzzerTestOneInput
+#undef counting
+#undef counting_alloc
+#define LLVMFuzzerTestOneInput fuzz_obj_one
+#define counting fuzz_obj_counting
+#define counting_alloc fuzz_obj_counting_alloc
+#define in01 fuzz_obj_in01
+#include "fuzz/fuzz_obj.c"
+#undef LLVMFuzzerTestOneInput
+
+typedef int (*target_fn)(const uint8_t *, size_t);
+
+/* Runs fn on every regular file of dir; returns how many. */
+static int replay_dir(const char *dir, target_fn fn)
+{
+    DIR *d = opendir(dir);
+    if (!d) return 0;
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        if (e->d_name[0] == '.') continue;
+        char path[1024];
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        FILE *f = fopen(path, "rb");
+        if (!f) continue;
+        static uint8_t buf[1 << 20];
+        size_t len = fread(buf, 1, sizeof buf, f);
+        fclose(f);
+        fn(buf, len);
+        n++;
+    }
+    closedir(d);
+    return n;
+}
+
+static void test_pipeline_regressions(void **state)
+{
+    (void)state;
+    assert_true(replay_dir("tests/fuzz/regressions/pipeline", fuzz_pipeline_one) >= 2);
+    assert_true(replay_dir("tests/fuzz/corpus/pipeline", fuzz_pipeline_one) >= 2);
+}
+
+static void test_ppm_corpus(void **state)
+{
+    (void)state;
+    replay_dir("tests/fuzz/regressions/ppm", fuzz_ppm_one);
+    assert_true(replay_dir("tests/fuzz/corpus/ppm", fuzz_ppm_one) >= 4);
+}
+
+static void test_obj_corpus(void **state)
+{
+    (void)state;
+    replay_dir("tests/fuzz/regressions/obj", fuzz_obj_one);
+    assert_true(replay_dir("tests/fuzz/corpus/obj", fuzz_obj_one) >= 4);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_pipeline_regressions),
+        cmocka_unit_test(test_ppm_corpus),
+        cmocka_unit_test(test_obj_corpus),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
