@@ -68,8 +68,12 @@ int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float 
             float da = plane_distance(a->clip, p, gx, gy);
             float db = plane_distance(b->clip, p, gx, gy);
             bool ain = da >= 0.0f, bin = db >= 0.0f;
+            /* A convex polygon gains at most one corner per plane, but a
+             * polygon face that is not (sr_draw_polygons) gains one per pair
+             * of crossings: refuse rather than write past the buffers. */
+            if (m + (int)ain + (int)(ain != bin) > SR__MAX_CLIP_VERTS) return -1;
             if (ain) dst[m++] = *a;
-            if (ain != bin && m < SR__MAX_CLIP_VERTS) {
+            if (ain != bin) {
                 if (ain)
                     lerp_vertex(a, b, da / (da - db), nvar, &dst[m++]);
                 else

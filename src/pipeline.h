@@ -149,7 +149,8 @@ float sr__pow_spec(float base, float exponent, int pow_int);
 
 /* clip.c: clips the polygon in[0..n) against the planes of `planes`
  * (SR__CLIP_* bits); writes at most SR__MAX_CLIP_VERTS vertices to out and
- * returns their count (0: nothing left). */
+ * returns their count (0: nothing left; -1: the result would need more than
+ * SR__MAX_CLIP_VERTS, which only a non-convex or non-planar polygon can). */
 enum {
     SR__CLIP_NEAR = 1, SR__CLIP_FAR = 2, SR__CLIP_LEFT = 4, SR__CLIP_RIGHT = 8,
     SR__CLIP_BOTTOM = 16, SR__CLIP_TOP = 32, SR__CLIP_W = 64

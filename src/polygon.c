@@ -466,6 +466,10 @@ sr_result sr_draw_polygons(sr_context *ctx, sr_framebuffer *fb, const sr_scene *
             for (int k = 0; k < n; k++) in[k] = verts[idx[k]];
             st.triangles_clipped++;
             np = sr__clip_polygon(in, n, nvar, guard, gx, gy, clipped);
+            if (np < 0) { /* over the corner budget after all */
+                st.triangles_rejected++;
+                continue;
+            }
             if (np < 3) {
                 st.triangles_outside++;
                 continue;

@@ -457,6 +457,17 @@ static void test_clipping(void **state)
     sr_mesh mb = ts_mesh(9, big, NULL, bc, 0, NULL);
     st = draw_poly(ctx, fb, &mb, SR_SPAN_ROWS, SR_CULL_NONE);
     assert_int_equal(st.triangles_rejected, 1);
+    /* 9 corners crossing only the near plane (9 + 1 is within the budget),
+     * but four times: a face whose depth zigzags gains one corner per
+     * crossing pair, 7 inside + 4 intersections = 11 > 10. It must be
+     * rejected, not written past the clipper's buffers (ASan caught it). */
+    for (int i = 0; i < 9; i++) {
+        float a = 2.0f * SR_PI * (float)i / 9.0f;
+        big[i] = sr_v3(0.6f * cosf(a), 0.6f * sinf(a), (i == 1 || i == 3) ? 1.5f : 0.5f);
+    }
+    st = draw_poly(ctx, fb, &mb, SR_SPAN_ROWS, SR_CULL_NONE);
+    assert_int_equal(st.triangles_rejected, 1);
+    assert_int_equal(st.triangles_rasterized, 0);
     sr_framebuffer_destroy(fb);
     sr_context_destroy(ctx);
 }

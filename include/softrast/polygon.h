@@ -33,8 +33,10 @@ extern "C" {
 
 /* Most corners of one face sr_draw_polygons accepts. A face that needs
  * clipping (it crosses the near or far plane or the guard band) may have at
- * most 10 - (number of planes it crosses) corners. Larger faces are
- * rejected and counted in sr_stats.triangles_rejected. */
+ * most 10 - (number of planes it crosses) corners, and at most 10 after
+ * clipping (a face that is not convex, or not planar, can gain more than one
+ * corner per plane). Larger faces are rejected and counted in
+ * sr_stats.triangles_rejected. */
 #define SR_POLYGON_MAX_VERTICES 64
 
 /* Direction of the spans between the two edges. */
