@@ -106,10 +106,16 @@ $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@$(if $(Q),echo "  LINK    $@")
 	$(Q)$(CC) $(APP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS)
 
-$(BUILD)/bench/%: tests/bench/%.c $(TEST_SUPPORT) $(STATIC) | deps-cmocka
+# Benchmarks are plain programs: they share the scene builders of
+# tests/support but not its cmocka helpers (support.c, scenes.c), so they
+# need neither cmocka's header nor its library.
+TEST_CMOCKA_SUPPORT := tests/support/support.c tests/support/scenes.c
+BENCH_SHARED := $(filter-out $(TEST_CMOCKA_SUPPORT),$(TEST_SUPPORT))
+
+$(BUILD)/bench/%: tests/bench/%.c $(BENCH_SHARED) $(STATIC)
 	@mkdir -p $(@D)
 	@$(if $(Q),echo "  LINK    $@")
-	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT) $(STATIC) -lcmocka $(LDLIBS)
+	$(Q)$(CC) $(APP_CFLAGS) -Itests -Itests/support -o $@ $< $(BENCH_SHARED) $(STATIC) $(LDLIBS)
 
 examples: $(EXAMPLE_BIN)
 
