@@ -157,6 +157,9 @@ sr_result sr_image_write(sr_context *ctx, const char *path, int w, int h, int ch
 
 /* ---- PPM reading ---- */
 
+/* The largest P6 the decoder accepts (65535 x 65535 RGB) plus a header. */
+#define PPM_MAX_FILE ((size_t)65535 * 65535 * 3 + 4096)
+
 typedef struct reader {
     const uint8_t *p, *end;
 } reader;
@@ -233,37 +236,11 @@ sr_result sr_image_read_ppm(sr_context *ctx, const char *path, sr_image *out)
     if (!ctx) return SR_ERR_NULL;
     if (!path || !out) return sr__error(ctx, SR_ERR_NULL, "sr_image_read_ppm: path and out must not be NULL");
     memset(out, 0, sizeof *out);
-    FILE *f = fopen(path, "rb");
-    if (!f) return sr__error(ctx, SR_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
-    size_t cap = 1 << 16, size = 0;
-    uint8_t *buf = sr__malloc(ctx, cap);
-    if (!buf) {
-        fclose(f);
-        return sr__error(ctx, SR_ERR_NOMEM, "sr_image_read_ppm: out of memory");
-    }
-    for (;;) {
-        if (size == cap) {
-            if (cap > ((size_t)1 << 34)) break;
-            uint8_t *nb = sr__realloc(ctx, buf, cap * 2);
-            if (!nb) {
-                sr__free(ctx, buf);
-                fclose(f);
-                return sr__error(ctx, SR_ERR_NOMEM, "sr_image_read_ppm: out of memory");
-            }
-            buf = nb;
-            cap *= 2;
-        }
-        size_t got = fread(buf + size, 1, cap - size, f);
-        size += got;
-        if (got == 0) break;
-    }
-    int err = ferror(f);
-    fclose(f);
-    if (err) {
-        sr__free(ctx, buf);
-        return sr__error(ctx, SR_ERR_IO, "cannot read '%s'", path);
-    }
-    sr_result r = sr_image_decode_ppm(ctx, buf, size, out);
+    char *buf;
+    size_t size;
+    sr_result r = sr__read_file(ctx, path, PPM_MAX_FILE, &buf, &size);
+    if (r != SR_OK) return r;
+    r = sr_image_decode_ppm(ctx, (const uint8_t *)buf, size, out);
     sr__free(ctx, buf);
     if (r != SR_OK) {
         char msg[SR__ERRMSG_SIZE];

@@ -50,6 +50,12 @@ static inline int sr__mul_size(size_t a, size_t b, size_t *out)
     return 1;
 }
 
+/* Reads the whole file at path into *out (allocated through ctx, *out_len
+ * bytes plus a terminating NUL). Errors, with the path in the message:
+ * SR_ERR_IO (cannot open, read error), SR_ERR_SIZE (more than max_bytes),
+ * SR_ERR_NOMEM; *out is then NULL. (file.c) */
+sr_result sr__read_file(sr_context *ctx, const char *path, size_t max_bytes, char **out, size_t *out_len);
+
 /* Records a formatted message in ctx (may be NULL) and returns code, so
  * callers write `return sr__error(ctx, SR_ERR_X, "...", ...)`. */
 sr_result sr__error(sr_context *ctx, sr_result code, const char *fmt, ...) SR__PRINTF(3, 4);

@@ -435,48 +435,6 @@ sr_result sr_mesh_parse_obj(sr_context *ctx, const char *text, size_t len, const
     return r;
 }
 
-/* Reads the whole file through the context allocator. */
-static sr_result read_file(sr_context *ctx, const char *path, char **out, size_t *out_len)
-{
-    *out = NULL;
-    *out_len = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) return sr__error(ctx, SR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
-    size_t cap = 0, len = 0;
-    char *buf = NULL;
-    sr_result r = SR_OK;
-    for (;;) {
-        if (len == cap) {
-            if (cap >= OBJ_MAX_FILE) {
-                r = sr__error(ctx, SR_ERR_SIZE, "%s: larger than 1 GiB", path);
-                break;
-            }
-            size_t ncap = cap ? cap * 2 : 65536;
-            char *nb = sr__realloc(ctx, buf, ncap + 1);
-            if (!nb) {
-                r = sr__error(ctx, SR_ERR_NOMEM, "%s: out of memory reading the file", path);
-                break;
-            }
-            buf = nb;
-            cap = ncap;
-        }
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (got == 0) {
-            if (ferror(f)) r = sr__error(ctx, SR_ERR_IO, "%s: read error: %s", path, strerror(errno));
-            break;
-        }
-    }
-    fclose(f);
-    if (r) {
-        sr__free(ctx, buf);
-        return r;
-    }
-    *out = buf;
-    *out_len = len;
-    return SR_OK;
-}
-
 sr_result sr_mesh_load_obj(sr_context *ctx, const char *path, const sr_obj_desc *desc, sr_mesh **out,
                            sr_obj_info *info)
 {
@@ -487,7 +445,7 @@ sr_result sr_mesh_load_obj(sr_context *ctx, const char *path, const sr_obj_desc 
     if (!path) return sr__error(ctx, SR_ERR_NULL, "sr_mesh_load_obj: path is NULL");
     char *text;
     size_t len;
-    sr_result r = read_file(ctx, path, &text, &len);
+    sr_result r = sr__read_file(ctx, path, OBJ_MAX_FILE, &text, &len);
     if (r) return r;
     r = sr_mesh_parse_obj(ctx, text, len, path, desc, out, info);
     sr__free(ctx, text);

@@ -889,34 +889,9 @@ sr_result sr_scene_file_load(sr_context *ctx, const char *path, sr_scene_file **
     if (!out) return sr__error(ctx, SR_ERR_NULL, "sr_scene_file_load: out is NULL");
     *out = NULL;
     if (!path) return sr__error(ctx, SR_ERR_NULL, "sr_scene_file_load: path is NULL");
-    FILE *f = fopen(path, "rb");
-    if (!f) return sr__error(ctx, SR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
     char *text = NULL;
-    size_t len = 0, cap = 0;
-    sr_result r = SR_OK;
-    for (;;) {
-        if (len == cap) {
-            if (cap >= MAX_FILE_BYTES) {
-                r = sr__error(ctx, SR_ERR_SIZE, "%s: larger than %zu MiB", path, MAX_FILE_BYTES >> 20);
-                break;
-            }
-            size_t nc = cap ? cap * 2 : 4096;
-            char *nt = sr__realloc(ctx, text, nc);
-            if (!nt) {
-                r = sr__error(ctx, SR_ERR_NOMEM, "%s: out of memory", path);
-                break;
-            }
-            text = nt;
-            cap = nc;
-        }
-        size_t got = fread(text + len, 1, cap - len, f);
-        len += got;
-        if (got == 0) {
-            if (ferror(f)) r = sr__error(ctx, SR_ERR_IO, "%s: read error: %s", path, strerror(errno));
-            break;
-        }
-    }
-    fclose(f);
+    size_t len = 0;
+    sr_result r = sr__read_file(ctx, path, MAX_FILE_BYTES, &text, &len);
     char *dir = NULL;
     if (!r) {
         const char *slash = strrchr(path, '/');
