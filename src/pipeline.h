@@ -164,7 +164,17 @@ float sr__guard_band(int size);
 /* setup.c: a window coordinate in fixed point with `bits` fractional bits
  * (round half away from zero, NaN-safe clamp to +-(2^27 - 1)); every path
  * that rasterises must snap with this one function so shared edges agree. */
-int64_t sr__snap(float v, int bits);
+#define SR__SNAP_LIMIT 134217727.0f /* 2^27 - 1 */
+static inline int64_t sr__snap(float v, int bits)
+{
+    float s = v * (float)(1 << bits);
+    /* NaN-safe clamp before the conversion (out of range is UB) */
+    if (!(s > -SR__SNAP_LIMIT)) s = -SR__SNAP_LIMIT;
+    if (!(s < SR__SNAP_LIMIT)) s = SR__SNAP_LIMIT;
+    /* roundf(s) (halves away from zero) without the libm call: s +- 0.5 is
+     * exact in double, and the conversion truncates towards zero */
+    return (int64_t)((double)s + (s >= 0.0f ? 0.5 : -0.5));
+}
 int64_t sr__floor_div(int64_t a, int64_t b); /* b > 0 */
 
 /* The output of one pixel: clamp to [0, 1] (NaN -> 0), 8-bit by the

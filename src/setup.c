@@ -14,18 +14,6 @@
  */
 #include "pipeline.h"
 
-#define SR__SNAP_LIMIT 134217727.0f /* 2^27 - 1 */
-
-int64_t sr__snap(float v, int bits)
-{
-    float s = v * (float)(1 << bits);
-    /* NaN-safe clamp before the conversion (out of range is UB) */
-    if (!(s > -SR__SNAP_LIMIT)) s = -SR__SNAP_LIMIT;
-    if (!(s < SR__SNAP_LIMIT)) s = SR__SNAP_LIMIT;
-    /* roundf(s) (halves away from zero) without the libm call: s +- 0.5 is
-     * exact in double, and the conversion truncates towards zero */
-    return (int64_t)((double)s + (s >= 0.0f ? 0.5 : -0.5));
-}
 
 int64_t sr__floor_div(int64_t a, int64_t b) /* b > 0 */
 {
