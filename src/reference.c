@@ -338,7 +338,6 @@ static sr_result check_shape(sr_context *ctx, const sr_shape *s)
     return SR_OK;
 }
 
-static float sat(float x) { return sr__sat(x); }
 
 sr_result sr_reference_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, const sr_draw_desc *draw,
                             const sr_shape *shape, sr_reference_stats *stats)
@@ -431,17 +430,7 @@ sr_result sr_reference_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene 
                     sr_vec3 Bf = sr_vec3_cross(Nf, Tf);
                     sr_vec3 c = sr__shade(&s->shader, to_f(P), Nf, Tf, Bf, sr_v2((float)h.u, (float)h.v),
                                           &counters, NULL);
-                    float cr = sat(c.x), cg = sat(c.y), cb = sat(c.z);
-                    uint8_t *px = fb->rgba8 + idx * 4;
-                    px[0] = sr_unorm8(cr);
-                    px[1] = sr_unorm8(cg);
-                    px[2] = sr_unorm8(cb);
-                    px[3] = 255;
-                    if (fb->color) {
-                        fb->color[idx * 3 + 0] = cr;
-                        fb->color[idx * 3 + 1] = cg;
-                        fb->color[idx * 3 + 2] = cb;
-                    }
+                    sr__write_pixel(fb, idx, c);
                 }
                 break; /* the nearest kept hit decides the pixel */
             }
