@@ -2,14 +2,14 @@
  *
  * Per draw, sr__light_prepare moves each light into eye space and
  * precomputes what is constant (unit directions, cosines of the cone,
- * a_m * a_l, whether the model has anything to evaluate). Per lit point,
- * sr__light_sample gives the direction to the light, the distance, the
- * attenuation and the spot factor (GL 2.1 section 2.14.1), with the guards of
- * REFERENCE.md 1.8: no normalisation of a zero vector (point on the light),
- * all-zero attenuation coefficients mean no attenuation, cos(90 deg) clamped
- * to 0 so a 90-degree cone is exactly a half-space.
+ * a_m * a_l and the material x light colour products, whether the model
+ * has anything to evaluate), with the guards of REFERENCE.md 1.8: all-zero
+ * attenuation coefficients mean no attenuation, cos(90 deg) clamped to 0 so
+ * a 90-degree cone is exactly a half-space. Per lit point,
+ * sr__light_sample (shade_inline.h, inline so the Phong loop carries no
+ * call) gives the direction to the light, the distance, the attenuation and
+ * the spot factor (GL 2.1 section 2.14.1).
  */
-#include <float.h>
 #include "pipeline.h"
 
 static bool is_zero3(sr_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
@@ -30,6 +30,8 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
     l.ambient_term = sr_vec3_mul(m->ambient, in->ambient);
     l.diffuse = in->diffuse;
     l.specular = in->specular;
+    l.diffuse_product = sr_vec3_mul(m->diffuse, in->diffuse);
+    l.specular_product = sr_vec3_mul(m->specular, in->specular);
     bool positional = in->kind != SR_LIGHT_DIRECTIONAL;
     /* att is identically 1 when off, when k = (0,0,0) (the documented
      * meaning) and when k = (1,0,0) (GL's default: 1/(1 + 0d + 0d^2) is 1
@@ -51,8 +53,8 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
             l.cos_inner = cosf(in->spot_inner * (SR_PI / 180.0f));
         }
     }
-    bool diffuse_on = model_has_diffuse && !is_zero3(sr_vec3_mul(m->diffuse, in->diffuse));
-    l.specular_on = model_has_specular && !is_zero3(sr_vec3_mul(m->specular, in->specular));
+    bool diffuse_on = model_has_diffuse && !is_zero3(l.diffuse_product);
+    l.specular_on = model_has_specular && !is_zero3(l.specular_product);
     l.eval = diffuse_on || l.specular_on;
     /* Infinite viewer and a directional light: h = normalize(L + (0,0,1))
      * is the same at every point (Mesa's _h_inf_norm). */
@@ -85,47 +87,4 @@ void sr__light_generalize(sr__light *l, bool model_has_specular)
         l->spot_exponent = 0.0f;
         l->smooth_edge = false;
     }
-}
-
-bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *s, sr__counters *c)
-{
-    s->ambient = l->ambient_term;
-    s->diffuse = l->diffuse;
-    s->specular = l->specular;
-    s->attenuation = 1.0f;
-    s->spot = 1.0f;
-    if (l->kind == SR_LIGHT_DIRECTIONAL) {
-        s->L = l->to_light;
-        s->distance = INFINITY;
-        return true;
-    }
-    sr_vec3 vp = sr_vec3_sub(l->position, P);
-    float d = sr_vec3_length(vp);
-    s->distance = d;
-    /* A point on the light has no direction to it (Mesa: d > 1e-6). */
-    s->L = d > 1e-6f ? sr_vec3_scale(vp, 1.0f / d) : sr_v3(0, 0, 0);
-    if (l->attenuation) {
-        c->attenuation_evals++;
-        float den = l->k0 + d * (l->k1 + d * l->k2);
-        /* k0 = 0 at d = 0 would divide by zero: the limit is +inf, keep it
-         * finite (FLT_MIN keeps 1/den representable... barely; cap at 1e30). */
-        s->attenuation = den > 1e-30f ? 1.0f / den : 1e30f;
-    }
-    if (l->cone) {
-        c->spot_tests++;
-        float sd = -sr_vec3_dot(s->L, l->spot_dir);
-        sd = sd > 0.0f ? sd : 0.0f;
-        if (!(sd >= l->cos_cutoff)) {
-            s->spot = 0.0f;
-            return false;
-        }
-        float f = l->spot_exponent == 0.0f ? 1.0f : powf(sd, l->spot_exponent);
-        if (l->smooth_edge && sd < l->cos_inner) {
-            float t = (sd - l->cos_cutoff) / (l->cos_inner - l->cos_cutoff);
-            t = sr__sat(t);
-            f *= t * t * (3.0f - 2.0f * t);
-        }
-        s->spot = f;
-    }
-    return true;
 }

@@ -30,6 +30,8 @@ typedef struct sr__light {
     sr_vec3 spot_dir;          /* spot: unit cone axis, eye space */
     sr_vec3 ambient_term;      /* a_m * a_l, constant per draw */
     sr_vec3 diffuse, specular; /* the light's colours */
+    sr_vec3 diffuse_product;   /* d_m * d_l, constant per draw (GL terms) */
+    sr_vec3 specular_product;  /* s_m * s_l */
     sr_vec3 half_inf;          /* directional + infinite viewer: constant h */
     bool attenuation;          /* false also when k0 = k1 = k2 = 0 */
     float k0, k1, k2;
@@ -137,15 +139,11 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
                        bool model_has_specular, bool model_has_diffuse, bool local_viewer, sr__light *out);
 /* The general path: evaluate everything the plan could skip (see light.c). */
 void sr__light_generalize(sr__light *l, bool model_has_specular);
-/* Fills the sample of light l at eye point P; counts attenuation and spot
- * work in c. Returns false when the light contributes nothing (outside the
- * cone): sample->spot is then 0. */
-bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *sample, sr__counters *c);
+/* sr__light_sample, one light at one point, is inline in shade_inline.h. */
 
 /* shade.c */
 sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3 B, sr_vec2 uv,
                   sr__counters *c, sr__shade_trace *trace);
-float sr__pow_spec(float base, float exponent, int pow_int);
 
 /* clip.c: clips the polygon in[0..n) against the planes of `planes`
  * (SR__CLIP_* bits); writes at most SR__MAX_CLIP_VERTS vertices to out and

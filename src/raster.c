@@ -19,6 +19,7 @@
  */
 #include <string.h>
 #include "pipeline.h"
+#include "shade_inline.h"
 #include "vertex.h"
 #if defined(__SSE2__) && !defined(SR_NO_SIMD)
 #include <emmintrin.h>
@@ -31,14 +32,18 @@ enum {
     RF_PHONG = 4,       /* per-pixel lighting */
     RF_PERSPECTIVE = 8, /* perspective-correct varyings */
     RF_PROBE = 16,      /* report to rs->probe (one pixel only) */
-    RF_SIMD = 32        /* the 4-wide span loop (specialised variants) */
+    RF_SIMD = 32,       /* the 4-wide span loop (specialised variants) */
+    RF_GL = 64          /* Phong with the built-in GL terms only (no model,
+                           no tangent frame, no uv): lighting inlined */
 };
 
 /* Phong: renormalise the interpolated normal (unless the knob says not to),
  * fall back to the face normal when it vanishes (opposite vertex normals),
- * rebuild the tangent frame, light. */
-static sr_vec3 shade_pixel(const sr__raster_state *rs, const sr__tri *tri, const float *var, sr__counters *c,
-                           sr_vec3 *n_used, sr_vec3 *p_used)
+ * rebuild the tangent frame, light. gl: the plan has no tangent and no uv
+ * and the material no model, so the lighting is sr__shade's own body
+ * inlined here (the same expressions, the same bits). */
+SR__INLINE sr_vec3 shade_pixel(const sr__raster_state *rs, const sr__tri *tri, const float *var, sr__counters *c,
+                               sr_vec3 *n_used, sr_vec3 *p_used, const bool gl)
 {
     const sr_plan *pl = rs->plan;
     sr_vec3 n = sr_v3(var[pl->off_normal], var[pl->off_normal + 1], var[pl->off_normal + 2]);
@@ -53,6 +58,11 @@ static sr_vec3 shade_pixel(const sr__raster_state *rs, const sr__tri *tri, const
     sr_vec3 P = sr_v3(0, 0, 0), T = sr_v3(0, 0, 0), B = sr_v3(0, 0, 0);
     sr_vec2 uv = sr_v2(0, 0);
     if (pl->off_position >= 0) P = sr_v3(var[pl->off_position], var[pl->off_position + 1], var[pl->off_position + 2]);
+    if (gl) {
+        if (n_used) *n_used = n;
+        if (p_used) *p_used = P;
+        return sr__shade_impl(rs->shader, P, n, T, B, uv, c, NULL, true);
+    }
     if (pl->off_tangent >= 0) {
         sr_vec3 t = sr_v3(var[pl->off_tangent], var[pl->off_tangent + 1], var[pl->off_tangent + 2]);
         sr_vec3 nn = sr_vec3_normalize(n);
@@ -331,7 +341,7 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
                     for (int k = 0; k < nvar; k++) var[k] = v0[k] + b1 * d1[k] + b2 * d2[k];
                     counts->pixels_lit++;
                     color = shade_pixel(rs, tri, var, &counts->shade, (F & RF_PROBE) ? &hit.normal : NULL,
-                                        (F & RF_PROBE) ? &hit.position : NULL);
+                                        (F & RF_PROBE) ? &hit.position : NULL, (F & RF_GL) != 0);
                 }
             }
             const float cr = sr__sat(color.x), cg = sr__sat(color.y), cb = sr__sat(color.z);
@@ -373,10 +383,22 @@ static void raster_color_persp(const sr__raster_state *rs, const sr__tri *t, int
 {
     raster_impl(rs, t, a, b, c, d, k, RF_COLOR | RF_PERSPECTIVE | RF_SIMD);
 }
+/* Whether the Phong variant may take the inlined GL lighting (RF_GL). */
+static bool phong_gl(const sr__raster_state *rs)
+{
+    const sr_plan *pl = rs->plan;
+    return !rs->shader->model && !rs->shader->need_tangent && pl->off_tangent < 0 && pl->off_uv < 0;
+}
+
 static void raster_phong(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                          sr__raster_counts *k)
 {
-    if (rs->perspective)
+    if (phong_gl(rs)) {
+        if (rs->perspective)
+            raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE);
+        else
+            raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL);
+    } else if (rs->perspective)
         raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_PERSPECTIVE);
     else
         raster_impl(rs, t, a, b, c, d, k, RF_PHONG);
