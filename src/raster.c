@@ -258,6 +258,307 @@ SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, in
     *tested_out += tested;
     return passed;
 }
+
+/* ---- Phong, four pixels at a time (the built-in GL terms) ----
+ * Each lane runs shade_pixel + sr__shade_impl's expressions in the same
+ * order: the varyings, 1/sqrt as _mm_sqrt_ps then _mm_div_ps (correctly
+ * rounded like sqrtf and the division, never an rsqrt estimate), each `c ?
+ * a : b` as a select on the same comparison (NaN compares false in both),
+ * the specular power by the same repeated squaring; powf (a non-integer
+ * shininess, a spot exponent) runs per lane through libm itself. So the
+ * bytes are those of the scalar general path: test_raster compares them. */
+
+/* Three coordinates of four lanes, passed by value so they stay in
+ * registers. */
+typedef struct v3q {
+    __m128 x, y, z;
+} v3q;
+
+static inline v3q v3q_set(sr_vec3 v) { return (v3q){_mm_set1_ps(v.x), _mm_set1_ps(v.y), _mm_set1_ps(v.z)}; }
+static inline v3q v3q_add(v3q a, v3q b) { return (v3q){_mm_add_ps(a.x, b.x), _mm_add_ps(a.y, b.y), _mm_add_ps(a.z, b.z)}; }
+static inline v3q v3q_sub(v3q a, v3q b) { return (v3q){_mm_sub_ps(a.x, b.x), _mm_sub_ps(a.y, b.y), _mm_sub_ps(a.z, b.z)}; }
+static inline v3q v3q_scale(v3q a, __m128 s) { return (v3q){_mm_mul_ps(a.x, s), _mm_mul_ps(a.y, s), _mm_mul_ps(a.z, s)}; }
+static inline v3q v3q_and(v3q a, __m128 m) { return (v3q){_mm_and_ps(a.x, m), _mm_and_ps(a.y, m), _mm_and_ps(a.z, m)}; }
+/* sr_vec3_dot's order: (x x' + y y') + z z' */
+static inline __m128 v3q_dot(v3q a, v3q b)
+{
+    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a.x, b.x), _mm_mul_ps(a.y, b.y)), _mm_mul_ps(a.z, b.z));
+}
+static inline __m128 sel4(__m128 m, __m128 a, __m128 b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+static inline v3q v3q_sel(__m128 m, v3q a, v3q b) { return (v3q){sel4(m, a.x, b.x), sel4(m, a.y, b.y), sel4(m, a.z, b.z)}; }
+static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
+
+/* sr_vec3_try_normalize lane by lane: v / sqrt(v.v) where 1e-30 < v.v <
+ * 1e30, else fallback (written where the scalar code leaves v or
+ * substitutes). *ok: the lanes that normalised. */
+static inline v3q normalize4(v3q v, v3q fallback, __m128 *ok)
+{
+    const __m128 d = v3q_dot(v, v);
+    *ok = _mm_and_ps(_mm_cmpgt_ps(d, _mm_set1_ps(1e-30f)), _mm_cmplt_ps(d, _mm_set1_ps(1e30f)));
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(d));
+    return v3q_sel(*ok, v3q_scale(v, inv), fallback);
+}
+
+/* powf on the lanes of `lanes` (libm, so the bits are the scalar path's). */
+static __m128 powf4(__m128 base, float exponent, int lanes)
+{
+    float b[4];
+    _mm_storeu_ps(b, base);
+    for (int i = 0; i < 4; i++) b[i] = (lanes >> i & 1) ? powf(b[i], exponent) : 0.0f;
+    return _mm_loadu_ps(b);
+}
+
+/* sr__pow_spec lane by lane. */
+static inline __m128 pow_spec4(__m128 base, const sr__shader *sh, int lanes)
+{
+    const __m128 tiny = _mm_set1_ps(1e-30f);
+    __m128 r;
+    if (sh->pow_int >= 0) {
+        r = _mm_set1_ps(1.0f);
+        __m128 b = base;
+        for (int e = sh->pow_int; e > 0; e >>= 1) {
+            if (e & 1) r = _mm_mul_ps(r, b);
+            if (e > 1) { /* the last squaring feeds nothing */
+                b = _mm_mul_ps(b, b);
+                b = _mm_andnot_ps(_mm_cmplt_ps(b, tiny), b);
+            }
+        }
+    } else {
+        r = powf4(base, sh->shininess, lanes);
+    }
+    r = _mm_andnot_ps(_mm_cmplt_ps(r, tiny), r);
+    return _mm_and_ps(_mm_cmpgt_ps(base, _mm_setzero_ps()), r);
+}
+
+/* One light's broadcast constants, loaded once per triangle. */
+typedef struct lane_light {
+    v3q pos, to_light, spot_dir, half_inf, ambient, diffuse, specular;
+    __m128 k0, k1, k2, cos_cutoff, cos_inner, inner_range;
+} lane_light;
+/* lights beyond this many are broadcast per quad rather than per triangle */
+#define LANE_LIGHTS 4
+
+static void lane_light_load(lane_light *o, const sr__light *l)
+{
+    o->pos = v3q_set(l->position);
+    o->to_light = v3q_set(l->to_light);
+    o->spot_dir = v3q_set(l->spot_dir);
+    o->half_inf = v3q_set(l->half_inf);
+    o->ambient = v3q_set(l->ambient_term);
+    o->diffuse = v3q_set(l->diffuse_product);
+    o->specular = v3q_set(l->specular_product);
+    o->k0 = _mm_set1_ps(l->k0);
+    o->k1 = _mm_set1_ps(l->k1);
+    o->k2 = _mm_set1_ps(l->k2);
+    o->cos_cutoff = _mm_set1_ps(l->cos_cutoff);
+    o->cos_inner = _mm_set1_ps(l->cos_inner);
+    o->inner_range = _mm_set1_ps(l->cos_inner - l->cos_cutoff);
+}
+
+/* What light l adds at four points (sr__shade_impl's loop body with
+ * sr__light_sample and sr__gl_terms). mask: the lanes that passed the
+ * depth test, for the counters and the libm lanes. */
+SR__INLINE v3q light4(const sr__shader *sh, const sr__light *l, const lane_light *ll, v3q N, v3q P, v3q V, int mask,
+                      unsigned npass, sr__counters *c)
+{
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), minus0 = _mm_set1_ps(-0.0f);
+    v3q L;
+    __m128 att = one, spot = one, lit = _mm_castsi128_ps(_mm_set1_epi32(-1));
+    if (l->kind == SR_LIGHT_DIRECTIONAL) {
+        L = ll->to_light;
+    } else {
+        const v3q vp = v3q_sub(ll->pos, P);
+        const __m128 d = _mm_sqrt_ps(v3q_dot(vp, vp));
+        L = v3q_and(v3q_scale(vp, _mm_div_ps(one, d)), _mm_cmpgt_ps(d, _mm_set1_ps(1e-6f)));
+        if (l->attenuation) {
+            c->attenuation_evals += npass;
+            const __m128 den = _mm_add_ps(ll->k0, _mm_mul_ps(d, _mm_add_ps(ll->k1, _mm_mul_ps(d, ll->k2))));
+            att = sel4(_mm_cmpgt_ps(den, _mm_set1_ps(1e-30f)), _mm_div_ps(one, den), _mm_set1_ps(1e30f));
+        }
+        if (l->cone) {
+            c->spot_tests += npass;
+            const __m128 sd = _mm_max_ps(_mm_xor_ps(v3q_dot(L, ll->spot_dir), minus0), zero);
+            lit = _mm_cmpge_ps(sd, ll->cos_cutoff);
+            __m128 f = one;
+            if (l->spot_exponent != 0.0f) f = powf4(sd, l->spot_exponent, mask & _mm_movemask_ps(lit));
+            if (l->smooth_edge) {
+                __m128 t = _mm_div_ps(_mm_sub_ps(sd, ll->cos_cutoff), ll->inner_range);
+                t = _mm_min_ps(_mm_max_ps(t, zero), one);
+                const __m128 s =
+                    _mm_mul_ps(_mm_mul_ps(t, t), _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(_mm_set1_ps(2.0f), t)));
+                f = sel4(_mm_cmplt_ps(sd, ll->cos_inner), _mm_mul_ps(f, s), f);
+            }
+            spot = _mm_and_ps(lit, f);
+        }
+    }
+    const __m128 k = _mm_mul_ps(att, spot);
+    v3q sum = v3q_scale(ll->ambient, k); /* a_m a_l att spot, + the model terms below */
+    if (l->eval) {
+        const unsigned nlit = count4(mask & _mm_movemask_ps(lit));
+        c->light_evals[l->kind] += nlit;
+        if (l->specular_on) c->specular_evals += nlit;
+        const __m128 ndl = v3q_dot(N, L);
+        const __m128 front = _mm_and_ps(lit, _mm_cmpgt_ps(ndl, zero));
+        const v3q dif = v3q_scale(v3q_and(v3q_scale(ll->diffuse, ndl), front), k);
+        v3q spe = {zero, zero, zero};
+        if (l->specular_on) {
+            v3q h;
+            __m128 hok = front;
+            if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
+                h = ll->half_inf;
+            } else {
+                __m128 ok;
+                h = normalize4(v3q_add(L, V), v3q_add(L, V), &ok);
+                hok = _mm_and_ps(hok, ok);
+            }
+            const __m128 sp = pow_spec4(v3q_dot(N, h), sh, mask & _mm_movemask_ps(hok));
+            spe = v3q_and(v3q_scale(ll->specular, sp), hok);
+        }
+        sum = v3q_add(sum, v3q_add(dif, v3q_scale(spe, k)));
+    } else {
+        /* amb + (0 k + 0 k): the zeros add nothing but may flip a -0 */
+        const v3q z = {zero, zero, zero};
+        sum = v3q_add(sum, v3q_add(v3q_scale(z, k), v3q_scale(z, k)));
+    }
+    return sum;
+}
+
+/* The Phong GL variant's rows (rows_simd's traversal, depth test and
+ * store); returns the fragments that passed, which are all shaded. */
+SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, int y1,
+                                    uint64_t *tested_out, sr__counters *c, const unsigned F)
+{
+    sr_framebuffer *fb = rs->fb;
+    const sr__shader *sh = rs->shader;
+    const sr_plan *pl = rs->plan;
+    const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
+    const bool dwrite = rs->depth_write, renorm = rs->renormalize, has_p = pl->off_position >= 0;
+    const int light_count = sh->light_count;
+    lane_light cache[LANE_LIGHTS];
+    for (int i = 0; i < light_count && i < LANE_LIGHTS; i++) lane_light_load(&cache[i], &sh->lights[i]);
+    const __m128 half = _mm_set1_ps(0.5f), ox = _mm_set1_ps(tri->ox), zx = _mm_set1_ps(tri->zx);
+    const __m128 qx = _mm_set1_ps(tri->qx), m1x = _mm_set1_ps(tri->m1x), m2x = _mm_set1_ps(tri->m2x);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), s255 = _mm_set1_ps(255.0f);
+    const v3q face = v3q_set(tri->face_normal), base = v3q_set(sh->base), zero3 = {zero, zero, zero};
+    const v3q view_inf = {zero, zero, one};
+    const int on = pl->off_normal, op = has_p ? pl->off_position : 0;
+    const v3q n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
+    const v3q n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
+    const v3q n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
+    const v3q p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
+    const v3q p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
+    const v3q p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
+    const __m128i alpha = _mm_set1_epi32((int)0xff000000u), iota = _mm_set_epi32(3, 2, 1, 0);
+    const size_t width = (size_t)fb->width;
+    uint64_t passed = 0, tested = 0;
+    for (int y = y0; y <= y1; y++) {
+        int xa = x0, xb = x1;
+        if (!row_span(tri, y, &xa, &xb)) continue;
+        tested += (uint64_t)(xb - xa + 1);
+        const float dy = ((float)y + 0.5f) - tri->oy;
+        const __m128 zr = _mm_set1_ps(tri->z0 + tri->zy * dy), qr = _mm_set1_ps(tri->q0 + tri->qy * dy);
+        const __m128 m1r = _mm_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm_set1_ps(tri->m20 + tri->m2y * dy);
+        float *restrict depth = fb->depth + (size_t)y * width;
+        uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
+        float *restrict fcol = fb->color ? fb->color + (size_t)y * width * 3 : NULL;
+        const __m128i end = _mm_set1_epi32(xb + 1);
+        for (int x = xa; x <= xb; x += 4) {
+            const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), iota);
+            const __m128 inside = _mm_castsi128_ps(_mm_cmplt_epi32(xi, end));
+            const int n = xb - x + 1 < 4 ? xb - x + 1 : 4;
+            float tmpd[4] = {0, 0, 0, 0};
+            if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
+            const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
+            const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(xi), half), ox);
+            const __m128 z = _mm_add_ps(zr, _mm_mul_ps(zx, dx));
+            __m128 pass = inside;
+            if (!always) {
+                __m128 t = _mm_cmpgt_ps(z, stored);
+                if (lequal) t = _mm_or_ps(t, _mm_cmpeq_ps(z, stored));
+                pass = _mm_and_ps(pass, t);
+            }
+            const int mask = _mm_movemask_ps(pass);
+            if (!mask) continue;
+            const unsigned npass = count4(mask);
+            passed += npass;
+            if (dwrite) {
+                const __m128 nd = sel4(pass, z, stored);
+                if (n == 4) {
+                    _mm_storeu_ps(depth + x, nd);
+                } else {
+                    _mm_storeu_ps(tmpd, nd);
+                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
+                }
+            }
+            /* the varyings (raster_impl: v0 + b1 d1 + b2 d2), then
+             * shade_pixel's normal and position */
+            __m128 b1 = _mm_add_ps(m1r, _mm_mul_ps(m1x, dx)), b2 = _mm_add_ps(m2r, _mm_mul_ps(m2x, dx));
+            if (F & RF_PERSPECTIVE) {
+                const __m128 r = _mm_div_ps(one, _mm_add_ps(qr, _mm_mul_ps(qx, dx)));
+                b1 = _mm_mul_ps(b1, r);
+                b2 = _mm_mul_ps(b2, r);
+            }
+            v3q N = v3q_add(v3q_add(n0, v3q_scale(n1, b1)), v3q_scale(n2, b2));
+            const v3q P = has_p ? v3q_add(v3q_add(p0, v3q_scale(p1, b1)), v3q_scale(p2, b2)) : zero3;
+            __m128 ok;
+            if (renorm) {
+                N = normalize4(N, face, &ok);
+            } else {
+                const __m128 d = v3q_dot(N, N);
+                ok = _mm_and_ps(_mm_cmpgt_ps(d, _mm_set1_ps(1e-30f)), _mm_cmplt_ps(d, _mm_set1_ps(1e30f)));
+                N = v3q_sel(ok, N, face);
+            }
+            v3q V = view_inf;
+            if (sh->local_viewer) {
+                const __m128 minus0 = _mm_set1_ps(-0.0f);
+                const v3q E = {_mm_xor_ps(P.x, minus0), _mm_xor_ps(P.y, minus0), _mm_xor_ps(P.z, minus0)};
+                V = normalize4(E, view_inf, &ok);
+            }
+            v3q col = base;
+            for (int i = 0; i < light_count; i++) {
+                lane_light tmp;
+                const lane_light *ll = cache + i;
+                if (i >= LANE_LIGHTS) {
+                    lane_light_load(&tmp, &sh->lights[i]);
+                    ll = &tmp;
+                }
+                col = v3q_add(col, light4(sh, &sh->lights[i], ll, N, P, V, mask, npass, c));
+            }
+            /* sr__sat (NaN -> 0), then sr__unorm8 as in rows_simd */
+            const __m128 sat[3] = {_mm_min_ps(_mm_max_ps(col.x, zero), one), _mm_min_ps(_mm_max_ps(col.y, zero), one),
+                                   _mm_min_ps(_mm_max_ps(col.z, zero), one)};
+            __m128i q[3];
+            for (int k = 0; k < 3; k++) {
+                const __m128 v = _mm_mul_ps(sat[k], s255);
+                const __m128i t = _mm_cvttps_epi32(_mm_add_ps(v, half));
+                q[k] = _mm_and_si128(t, _mm_castps_si128(_mm_cmpge_ps(v, half)));
+            }
+            if (fcol) {
+                float lanes[3][4];
+                for (int k = 0; k < 3; k++) _mm_storeu_ps(lanes[k], sat[k]);
+                for (int i = 0; i < 4; i++)
+                    if (mask >> i & 1)
+                        for (int k = 0; k < 3; k++) fcol[3 * (x + i) + k] = lanes[k][i];
+            }
+            const __m128i px =
+                _mm_or_si128(_mm_or_si128(q[0], _mm_slli_epi32(q[1], 8)), _mm_or_si128(_mm_slli_epi32(q[2], 16), alpha));
+            const __m128i pm = _mm_castps_si128(pass);
+            uint8_t *dst = rgba + (size_t)x * 4;
+            uint8_t tmpc[16] = {0};
+            if (n < 4) memcpy(tmpc, dst, (size_t)n * 4);
+            const __m128i old = _mm_loadu_si128((const __m128i *)(const void *)(n == 4 ? dst : tmpc));
+            const __m128i out = _mm_or_si128(_mm_and_si128(pm, px), _mm_andnot_si128(pm, old));
+            if (n == 4) {
+                _mm_storeu_si128((__m128i *)(void *)dst, out);
+            } else {
+                _mm_storeu_si128((__m128i *)(void *)tmpc, out);
+                memcpy(dst, tmpc, (size_t)n * 4);
+            }
+        }
+    }
+    *tested_out += tested;
+    return passed;
+}
 #endif
 
 SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
@@ -286,9 +587,14 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     const size_t width = (size_t)fb->width;
     uint64_t tested = 0, passed = 0;
 #ifdef SR__SIMD
-    if ((F & RF_SIMD) && !fb->color) {
+    if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color) {
         passed = rows_simd(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
         y1 = y0 - 1; /* done: skip the scalar rows */
+    }
+    if ((F & RF_SIMD) && (F & RF_PHONG)) { /* writes the float target too */
+        passed = rows_phong_simd(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
+        counts->pixels_lit += passed;
+        y1 = y0 - 1;
     }
 #endif
     for (int y = y0; y <= y1; y++) {
@@ -395,9 +701,9 @@ static void raster_phong(const sr__raster_state *rs, const sr__tri *t, int a, in
 {
     if (phong_gl(rs)) {
         if (rs->perspective)
-            raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE);
+            raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_SIMD);
         else
-            raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL);
+            raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_SIMD);
     } else if (rs->perspective)
         raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_PERSPECTIVE);
     else

@@ -1,0 +1,270 @@
+/* test_raster_phong.c: the fast Phong variant (the built-in GL terms inlined,
+ * four pixels at a time with SSE2; the scalar rows in a SR_NO_SIMD build)
+ * gives byte for byte what the general path (force_general: the plain
+ * scalar sr__shade) gives, over a matrix of scenes: point, directional and
+ * spot lights (hard and smooth cones, with and without a spot exponent),
+ * more lights than the 4-wide code caches, attenuation on and off, specular
+ * on, off and with a non-integer shininess (powf lane by lane), local and
+ * infinite viewer, perspective and orthographic, renormalisation on and
+ * off, each depth function. Framebuffers with and without the float target
+ * are drawn: the float target compares the colours bit for bit before the
+ * 8-bit rounding, which would hide a one-ulp difference. The counters of
+ * the fast path are checked against derived counts in test_effects. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "support.h"
+#include "scenes.h"
+
+enum { W = 101, H = 77, NR = 60 };
+
+typedef struct fixture {
+    sr_context *ctx;
+    sr_mesh *sphere;
+    sr_mesh rnd;
+    sr_vec3 pos[NR], nrm[NR];
+    uint32_t idx[NR];
+    sr_framebuffer *fb[4]; /* specialised, general; rgba8 only, with float colour */
+} fixture;
+
+/* The light sets of the matrix. */
+enum { L_POINT_ATT, L_POINT, L_DIRECTIONAL, L_SPOT_HARD, L_SPOT_SMOOTH, L_MANY, L_COUNT };
+
+static int lights_for(int set, sr_light *out)
+{
+    const sr_light point = {.kind = SR_LIGHT_POINT, .position = {1.5f, 1.8f, 0.5f}, .ambient = {0.1f, 0.1f, 0.1f},
+                            .diffuse = {1, 0.9f, 0.8f}, .specular = {1, 1, 1}};
+    sr_light l = point;
+    switch (set) {
+    case L_POINT_ATT:
+        l.attenuation = true, l.k0 = 1, l.k1 = 0.1f, l.k2 = 0.02f;
+        out[0] = l;
+        return 1;
+    case L_POINT: out[0] = l; return 1;
+    case L_DIRECTIONAL:
+        l.kind = SR_LIGHT_DIRECTIONAL, l.direction = sr_v3(-0.4f, -0.5f, -1);
+        out[0] = l;
+        return 1;
+    case L_SPOT_HARD:
+        l.kind = SR_LIGHT_SPOT, l.position = sr_v3(0, 0.5f, 1), l.direction = sr_v3(0, -0.15f, -1);
+        l.spot_cutoff = 12;
+        out[0] = l;
+        return 1;
+    case L_SPOT_SMOOTH:
+        l.kind = SR_LIGHT_SPOT, l.position = sr_v3(0.3f, 0.2f, 1), l.direction = sr_v3(-0.1f, -0.05f, -1);
+        l.spot_cutoff = 15, l.spot_exponent = 6.5f, l.spot_inner = 9;
+        l.attenuation = true, l.k0 = 0.5f, l.k1 = 0.2f, l.k2 = 0.0f;
+        out[0] = l;
+        return 1;
+    default: {
+        /* six: more than the 4-wide code broadcasts once per triangle */
+        out[0] = point;
+        out[1] = point;
+        out[1].kind = SR_LIGHT_DIRECTIONAL, out[1].direction = sr_v3(0.6f, -0.2f, -1);
+        out[1].diffuse = sr_v3(0.3f, 0.4f, 0.2f);
+        out[2] = point;
+        out[2].position = sr_v3(-2, -1, -1), out[2].attenuation = true, out[2].k0 = 0, out[2].k1 = 0.5f;
+        out[3] = point;
+        out[3].kind = SR_LIGHT_SPOT, out[3].position = sr_v3(0, 0, 0.5f), out[3].spot_cutoff = 20;
+        out[3].spot_exponent = 2;
+        out[4] = point; /* ambient only: no model terms, still a contribution */
+        out[4].diffuse = sr_v3(0, 0, 0), out[4].specular = sr_v3(0, 0, 0), out[4].ambient = sr_v3(0.05f, 0, 0.1f);
+        out[4].attenuation = true, out[4].k0 = 1, out[4].k2 = 0.3f;
+        out[5] = point;
+        out[5].kind = SR_LIGHT_DIRECTIONAL, out[5].direction = sr_v3(0, 0, -1), out[5].specular = sr_v3(0, 0, 0);
+        return 6;
+    }
+    }
+}
+
+static int setup(void **state)
+{
+    fixture *f = calloc(1, sizeof *f);
+    if (!f) return -1;
+    f->ctx = ts_context();
+    if (sr_mesh_uv_sphere(f->ctx, 1.0f, 14, 22, &f->sphere) != SR_OK) return -1;
+    /* random triangles in front of the sphere, crossing each other; the
+     * last one has zero normals (the face-normal fallback) and one pair
+     * of opposite vertex normals makes the interpolated normal vanish
+     * along a line */
+    unsigned seed = 4242;
+    for (int i = 0; i < NR; i++) {
+        float r[6];
+        for (int k = 0; k < 6; k++) {
+            seed = seed * 1103515245u + 12345u;
+            r[k] = (float)(seed >> 8) / 16777216.0f;
+        }
+        f->pos[i] = sr_v3(r[0] * 2.4f - 1.2f, r[1] * 2.4f - 1.2f, -1.2f - r[2] * 2.5f);
+        f->nrm[i] = sr_vec3_normalize(sr_v3(r[3] - 0.5f, r[4] - 0.5f, r[5] + 0.2f));
+        f->idx[i] = (uint32_t)i;
+    }
+    f->nrm[1] = sr_vec3_neg(f->nrm[0]);
+    for (int i = NR - 3; i < NR; i++) f->nrm[i] = sr_v3(0, 0, 0);
+    f->rnd = ts_mesh(NR, f->pos, f->nrm, NULL, NR / 3, f->idx);
+    for (int i = 0; i < 4; i++)
+        if (sr_framebuffer_create(f->ctx, &(sr_framebuffer_desc){.width = W, .height = H, .float_color = i >= 2},
+                                  &f->fb[i]) != SR_OK)
+            return -1;
+    *state = f;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *f = *state;
+    for (int i = 0; i < 4; i++) sr_framebuffer_destroy(f->fb[i]);
+    sr_mesh_destroy(f->sphere);
+    sr_context_destroy(f->ctx);
+    free(f);
+    return 0;
+}
+
+typedef struct config {
+    int lights, spec, proj;
+    bool local_viewer, no_renormalize;
+    sr_depth_func depth;
+    sr_interp interp;
+} config;
+
+/* Draws the sphere, then the random triangles twice (the second time in
+ * another material: equal depths, so LESS and LEQUAL differ). */
+static void render(fixture *f, const config *c, bool general, sr_framebuffer *fb, sr_stats *total)
+{
+    sr_light lights[6];
+    int n = lights_for(c->lights, lights);
+    sr_scene scene = {.view = sr_mat4_look_at(sr_v3(0, 0.2f, 0.4f), sr_v3(0, 0, -2.5f), sr_v3(0, 1, 0)),
+                      .projection = c->proj ? sr_mat4_ortho(-1.4f, 1.4f, -1.05f, 1.05f, 0.5f, 8)
+                                            : sr_mat4_perspective(1.1f, (float)W / H, 0.5f, 10),
+                      .global_ambient = {0.05f, 0.05f, 0.05f},
+                      .lights = lights,
+                      .light_count = n,
+                      .local_viewer = c->local_viewer};
+    sr_material m1 = {.ambient = {0.8f, 0.3f, 0.2f}, .diffuse = {0.8f, 0.3f, 0.2f}, .specular = {0.5f, 0.5f, 0.5f},
+                      .shininess = 32};
+    if (c->spec == 1) m1.shininess = 7.3f;
+    if (c->spec == 2) m1.specular = sr_v3(0, 0, 0);
+    sr_material m2 = m1;
+    m2.diffuse = sr_v3(0.2f, 0.6f, 0.9f), m2.emission = sr_v3(0.02f, 0, 0), m2.shininess = c->spec == 1 ? 3.5f : 5;
+    sr_draw_desc d = {.mesh = f->sphere, .material = &m1, .shading = SR_SHADING_PHONG,
+                      .model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.2f, -0.1f, -2.6f)), sr_mat4_rotate_y(0.4f)),
+                      .depth_func = c->depth, .interp = c->interp, .no_renormalize = c->no_renormalize,
+                      .force_general = general};
+    sr_framebuffer_clear(fb, sr_v3(0.1f, 0.2f, 0.3f));
+    memset(total, 0, sizeof *total);
+    for (int pass = 0; pass < 3; pass++) {
+        if (pass > 0) {
+            d.mesh = &f->rnd;
+            d.model = sr_mat4_identity();
+            d.cull = SR_CULL_NONE;
+            d.material = pass == 1 ? &m1 : &m2;
+        }
+        sr_stats st;
+        assert_int_equal(sr_draw(f->ctx, fb, &scene, &d, &st), SR_OK);
+        assert_int_equal(st.variant, general ? SR_VARIANT_GENERAL : SR_VARIANT_PHONG);
+        total->fragments_passed += st.fragments_passed;
+        total->fragments_shaded += st.fragments_shaded;
+        total->pixels_lit += st.pixels_lit;
+        total->specular_evals += st.specular_evals;
+        total->attenuation_evals += st.attenuation_evals;
+        total->spot_tests += st.spot_tests;
+        for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) total->light_evals[k] += st.light_evals[k];
+    }
+}
+
+static bool same(const sr_framebuffer *a, const sr_framebuffer *b)
+{
+    return memcmp(a->rgba8, b->rgba8, (size_t)W * H * 4) == 0 &&
+           memcmp(a->depth, b->depth, (size_t)W * H * sizeof(float)) == 0;
+}
+
+static void describe(const config *c, char *buf, size_t n)
+{
+    snprintf(buf, n, "lights %d spec %d proj %d local %d norenorm %d depth %d interp %d", c->lights, c->spec, c->proj,
+             c->local_viewer, c->no_renormalize, (int)c->depth, (int)c->interp);
+}
+
+static int check(fixture *f, const config *c)
+{
+    sr_stats st[4];
+    for (int i = 0; i < 4; i++) render(f, c, i == 1 || i == 3, f->fb[i], &st[i]);
+    int bad = 0;
+    char name[160];
+    describe(c, name, sizeof name);
+    /* each framebuffer kind against the general path, and the two
+     * specialised draws against each other */
+    if (!same(f->fb[0], f->fb[1])) bad |= 1;
+    if (!same(f->fb[2], f->fb[3])) bad |= 2;
+    if (!same(f->fb[0], f->fb[2])) bad |= 4;
+    for (int i = 0; i < W * H * 3 && !(bad & 8); i++)
+        if (memcmp(&f->fb[2]->color[i], &f->fb[3]->color[i], sizeof(float)) != 0) bad |= 8;
+    const sr_stats *a = &st[0], *s = &st[2];
+    if (a->fragments_shaded != st[1].fragments_shaded || a->fragments_shaded != s->fragments_shaded) bad |= 16;
+    if (a->pixels_lit != s->pixels_lit || a->specular_evals != s->specular_evals ||
+        a->attenuation_evals != s->attenuation_evals || a->spot_tests != s->spot_tests ||
+        memcmp(a->light_evals, s->light_evals, sizeof a->light_evals) != 0)
+        bad |= 32;
+    if (a->fragments_shaded < 2000) bad |= 64;
+    if (bad) {
+        print_message("mismatch %#x: %s\n", (unsigned)bad, name);
+        ts_dump(f->fb[0], "raster_phong_specialised");
+        ts_dump(f->fb[1], "raster_phong_general");
+    }
+    return bad != 0;
+}
+
+static void test_phong_specialised_equals_general(void **state)
+{
+    fixture *f = *state;
+    int failures = 0, scenes = 0;
+    for (int lights = 0; lights < L_COUNT; lights++)
+        for (int spec = 0; spec < 3; spec++)
+            for (int proj = 0; proj < 2; proj++)
+                for (int lv = 0; lv < 2; lv++)
+                    for (int nr = 0; nr < 2; nr++) {
+                        config c = {.lights = lights, .spec = spec, .proj = proj, .local_viewer = lv,
+                                    .no_renormalize = nr};
+                        failures += check(f, &c);
+                        scenes++;
+                    }
+    /* the depth functions and affine interpolation, on two light sets */
+    for (int lights = 0; lights < 2; lights++)
+        for (int df = 0; df < 3; df++)
+            for (int interp = 0; interp < 2; interp++) {
+                config c = {.lights = lights == 0 ? L_POINT_ATT : L_MANY, .depth = (sr_depth_func)df,
+                            .interp = (sr_interp)interp};
+                failures += check(f, &c);
+                scenes++;
+            }
+    print_message("%d scenes, %d mismatches\n", scenes, failures);
+    assert_int_equal(failures, 0);
+}
+
+/* The spot and the highlight really are in the picture (a test of the
+ * scenes, so the comparison above cannot pass on dark images). */
+static void test_scenes_have_highlights(void **state)
+{
+    fixture *f = *state;
+    config c = {.lights = L_SPOT_SMOOTH};
+    sr_stats st;
+    render(f, &c, false, f->fb[0], &st);
+    assert_true(st.light_evals[SR_LIGHT_SPOT] > 100);
+    assert_true(st.light_evals[SR_LIGHT_SPOT] < st.pixels_lit);
+    assert_true(st.specular_evals > 100);
+    /* the highlight: specular on and off differ on many pixels */
+    c = (config){.lights = L_POINT_ATT};
+    render(f, &c, false, f->fb[0], &st);
+    c.spec = 2;
+    render(f, &c, false, f->fb[1], &st);
+    int differ = 0;
+    for (int i = 0; i < W * H; i++) differ += memcmp(f->fb[0]->rgba8 + 4 * i, f->fb[1]->rgba8 + 4 * i, 4) != 0;
+    assert_true(differ > 200);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_phong_specialised_equals_general),
+        cmocka_unit_test(test_scenes_have_highlights),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
