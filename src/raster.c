@@ -173,6 +173,7 @@ SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, in
     flat[2] = _mm_set1_ps(tri->flat_color.z);
     const __m128i alpha = _mm_set1_epi32((int)0xff000000u), iota = _mm_set_epi32(3, 2, 1, 0);
     const size_t width = (size_t)fb->width;
+    const int width_i = fb->width;
     uint64_t passed = 0, tested = 0;
     for (int y = y0; y <= y1; y++) {
         int xa = x0, xb = x1;
@@ -183,12 +184,17 @@ SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, in
         const __m128 m1r = _mm_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm_set1_ps(tri->m20 + tri->m2y * dy);
         float *restrict depth = fb->depth + (size_t)y * width;
         uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
-        const __m128i end = _mm_set1_epi32(xb + 1);
-        for (int x = xa; x <= xb; x += 4) {
-            /* lanes past the span's end are masked out and never stored */
+        const __m128i end = _mm_set1_epi32(xb + 1), begin = _mm_set1_epi32(xa - 1);
+        /* Groups of 4 aligned to multiples of 4 pixels: lanes outside the
+         * span are masked (their old values are written back). An aligned
+         * group never leaves its 64-pixel tile, so no other thread touches
+         * those lanes; only at the framebuffer's right edge may a group
+         * stick out of the row, and there it is copied lane by lane. */
+        for (int x = xa & ~3; x <= xb; x += 4) {
             const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), iota);
-            const __m128 inside = _mm_castsi128_ps(_mm_cmplt_epi32(xi, end));
-            const int n = xb - x + 1 < 4 ? xb - x + 1 : 4;
+            const __m128 inside =
+                _mm_castsi128_ps(_mm_and_si128(_mm_cmplt_epi32(xi, end), _mm_cmpgt_epi32(xi, begin)));
+            const int n = width_i - x < 4 ? width_i - x : 4;
             float tmpd[4] = {0, 0, 0, 0};
             if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
             const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
