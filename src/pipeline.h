@@ -30,6 +30,8 @@ typedef struct sr__light {
     sr_vec3 spot_dir;          /* spot: unit cone axis, eye space */
     sr_vec3 ambient_term;      /* a_m * a_l, constant per draw */
     sr_vec3 diffuse, specular; /* the light's colours */
+    sr_vec3 diffuse_product;   /* d_m * d_l, constant per draw (GL terms) */
+    sr_vec3 specular_product;  /* s_m * s_l */
     sr_vec3 half_inf;          /* directional + infinite viewer: constant h */
     bool attenuation;          /* false also when k0 = k1 = k2 = 0 */
     float k0, k1, k2;
@@ -137,19 +139,16 @@ void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_materia
                        bool model_has_specular, bool model_has_diffuse, bool local_viewer, sr__light *out);
 /* The general path: evaluate everything the plan could skip (see light.c). */
 void sr__light_generalize(sr__light *l, bool model_has_specular);
-/* Fills the sample of light l at eye point P; counts attenuation and spot
- * work in c. Returns false when the light contributes nothing (outside the
- * cone): sample->spot is then 0. */
-bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample *sample, sr__counters *c);
+/* sr__light_sample, one light at one point, is inline in shade_inline.h. */
 
 /* shade.c */
 sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3 B, sr_vec2 uv,
                   sr__counters *c, sr__shade_trace *trace);
-float sr__pow_spec(float base, float exponent, int pow_int);
 
 /* clip.c: clips the polygon in[0..n) against the planes of `planes`
  * (SR__CLIP_* bits); writes at most SR__MAX_CLIP_VERTS vertices to out and
- * returns their count (0: nothing left). */
+ * returns their count (0: nothing left; -1: the result would need more than
+ * SR__MAX_CLIP_VERTS, which only a non-convex or non-planar polygon can). */
 enum {
     SR__CLIP_NEAR = 1, SR__CLIP_FAR = 2, SR__CLIP_LEFT = 4, SR__CLIP_RIGHT = 8,
     SR__CLIP_BOTTOM = 16, SR__CLIP_TOP = 32, SR__CLIP_W = 64
@@ -164,7 +163,17 @@ float sr__guard_band(int size);
 /* setup.c: a window coordinate in fixed point with `bits` fractional bits
  * (round half away from zero, NaN-safe clamp to +-(2^27 - 1)); every path
  * that rasterises must snap with this one function so shared edges agree. */
-int64_t sr__snap(float v, int bits);
+#define SR__SNAP_LIMIT 134217727.0f /* 2^27 - 1 */
+static inline int64_t sr__snap(float v, int bits)
+{
+    float s = v * (float)(1 << bits);
+    /* NaN-safe clamp before the conversion (out of range is UB) */
+    if (!(s > -SR__SNAP_LIMIT)) s = -SR__SNAP_LIMIT;
+    if (!(s < SR__SNAP_LIMIT)) s = SR__SNAP_LIMIT;
+    /* roundf(s) (halves away from zero) without the libm call: s +- 0.5 is
+     * exact in double, and the conversion truncates towards zero */
+    return (int64_t)((double)s + (s >= 0.0f ? 0.5 : -0.5));
+}
 int64_t sr__floor_div(int64_t a, int64_t b); /* b > 0 */
 
 /* The output of one pixel: clamp to [0, 1] (NaN -> 0), 8-bit by the

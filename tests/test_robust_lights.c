@@ -311,12 +311,48 @@ static void test_grazing_light(void **state)
     sr_context_destroy(ctx);
 }
 
+/* The same half-space rule per pixel (Phong, whose loop has its own
+ * four-wide copy of the cone test) and on the general path: a 90-degree
+ * spot at exponent 0 pointing away from a quad leaves every pixel dark;
+ * pointing sideways it lights exactly the half of the quad in front. */
+static void test_spot_half_space_per_pixel(void **state)
+{
+    (void)state;
+    sr_context *ctx = ts_context();
+    sr_framebuffer *fb = ts_fb(ctx, 24, 24);
+    sr_vec3 pos[4] = {{-1, -1, -2}, {1, -1, -2}, {1, 1, -2}, {-1, 1, -2}};
+    sr_vec3 nrm[4] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+    sr_mesh m = ts_mesh(4, pos, nrm, NULL, 2, idx);
+    sr_material mat = sr_material_default();
+    mat.ambient = sr_v3(0, 0, 0);
+    const sr_vec3 dirs[2] = {{0, 0, 1}, {1, 0, 0}};
+    for (int k = 0; k < 2; k++)
+        for (int general = 0; general < 2; general++) {
+            sr_light l = {.kind = SR_LIGHT_SPOT, .space = SR_SPACE_EYE, .position = sr_v3(0, 0, -1.5f),
+                          .direction = dirs[k], .diffuse = sr_v3(1, 1, 1), .spot_cutoff = 90.0f};
+            sr_scene scene = {.projection = sr_mat4_ortho(-1, 1, -1, 1, 0.5f, 5.0f), .lights = &l, .light_count = 1};
+            sr_framebuffer_clear(fb, sr_v3(0, 0, 0));
+            assert_int_equal(sr_draw(ctx, fb, &scene,
+                                     &(sr_draw_desc){.mesh = &m, .material = &mat, .shading = SR_SHADING_PHONG,
+                                                     .force_general = general == 1},
+                                     NULL),
+                             SR_OK);
+            /* pointing away: nothing is in front; sideways (+x): exactly the
+             * half x > 0 of the quad is (pixel centres never lie on x = 0) */
+            for (int y = 0; y < 24; y++)
+                for (int x = 0; x < 24; x++) assert_int_equal(ts_px(fb, x, y)[0] != 0, k == 1 && x >= 12);
+        }
+    sr_framebuffer_destroy(fb);
+    sr_context_destroy(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_models_finite_everywhere), cmocka_unit_test(test_model_limits),
         cmocka_unit_test(test_point_light_on_surface),   cmocka_unit_test(test_spot_edges),
-        cmocka_unit_test(test_grazing_light),
+        cmocka_unit_test(test_grazing_light),            cmocka_unit_test(test_spot_half_space_per_pixel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
