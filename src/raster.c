@@ -315,10 +315,16 @@ static inline __m128 pow_spec4(__m128 base, const sr__shader *sh, int lanes)
 {
     const __m128 tiny = _mm_set1_ps(1e-30f);
     __m128 r;
-    if (sh->pow_int >= 0) {
+    const int p = sh->pow_int;
+    if (p > 0 && (p & (p - 1)) == 0) {
+        /* a power of two (GL's usual 8, 16, 32, ...): the scalar loop only
+         * squares, then multiplies 1 by the last square, exactly */
+        r = base;
+        for (int e = p; e > 1; e >>= 1) r = _mm_andnot_ps(_mm_cmplt_ps(_mm_mul_ps(r, r), tiny), _mm_mul_ps(r, r));
+    } else if (p >= 0) {
         r = _mm_set1_ps(1.0f);
         __m128 b = base;
-        for (int e = sh->pow_int; e > 0; e >>= 1) {
+        for (int e = p; e > 0; e >>= 1) {
             if (e & 1) r = _mm_mul_ps(r, b);
             if (e > 1) { /* the last squaring feeds nothing */
                 b = _mm_mul_ps(b, b);
@@ -330,6 +336,13 @@ static inline __m128 pow_spec4(__m128 base, const sr__shader *sh, int lanes)
     }
     r = _mm_andnot_ps(_mm_cmplt_ps(r, tiny), r);
     return _mm_and_ps(_mm_cmpgt_ps(base, _mm_setzero_ps()), r);
+}
+
+/* sr__unorm8 of four values already in [0, 1] (rows_simd's steps). */
+static inline __m128i unorm8x4(__m128 c)
+{
+    const __m128 half = _mm_set1_ps(0.5f), v = _mm_mul_ps(c, _mm_set1_ps(255.0f));
+    return _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(v, half)), _mm_castps_si128(_mm_cmpge_ps(v, half)));
 }
 
 /* One light's broadcast constants, loaded once per triangle. */
@@ -396,7 +409,7 @@ SR__INLINE v3q light4(const sr__shader *sh, const sr__light *l, const lane_light
     const __m128 k = _mm_mul_ps(att, spot);
     v3q sum = v3q_scale(ll->ambient, k); /* a_m a_l att spot, + the model terms below */
     if (l->eval) {
-        const unsigned nlit = count4(mask & _mm_movemask_ps(lit));
+        const unsigned nlit = l->cone ? count4(mask & _mm_movemask_ps(lit)) : npass;
         c->light_evals[l->kind] += nlit;
         if (l->specular_on) c->specular_evals += nlit;
         const __m128 ndl = v3q_dot(N, L);
@@ -409,9 +422,13 @@ SR__INLINE v3q light4(const sr__shader *sh, const sr__light *l, const lane_light
             if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
                 h = ll->half_inf;
             } else {
-                __m128 ok;
-                h = normalize4(v3q_add(L, V), v3q_add(L, V), &ok);
-                hok = _mm_and_ps(hok, ok);
+                /* where 1/sqrt fails the scalar code returns no specular:
+                 * those lanes are masked below, h itself needs no select */
+                h = v3q_add(L, V);
+                const __m128 dh = v3q_dot(h, h);
+                hok = _mm_and_ps(hok, _mm_and_ps(_mm_cmpgt_ps(dh, _mm_set1_ps(1e-30f)),
+                                                 _mm_cmplt_ps(dh, _mm_set1_ps(1e30f))));
+                h = v3q_scale(h, _mm_div_ps(one, _mm_sqrt_ps(dh)));
             }
             const __m128 sp = pow_spec4(v3q_dot(N, h), sh, mask & _mm_movemask_ps(hok));
             spe = v3q_and(v3q_scale(ll->specular, sp), hok);
@@ -425,8 +442,99 @@ SR__INLINE v3q light4(const sr__shader *sh, const sr__light *l, const lane_light
     return sum;
 }
 
-/* The Phong GL variant's rows (rows_simd's traversal, depth test and
- * store); returns the fragments that passed, which are all shaded. */
+/* A triangle's constants for the 4-wide Phong pixels, broadcast once. */
+typedef struct phong_tri {
+    v3q n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
+    v3q face, base;
+    __m128 ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
+    bool has_p, renorm;
+    lane_light cache[LANE_LIGHTS];
+} phong_tri;
+
+/* Shades the queued pixels (xs[i], ys[i]) for the lanes of `lanes` and
+ * writes them: the varyings of raster_impl, shade_pixel's normal, the
+ * lights, the output of sr__write_pixel. Every value is a function of the
+ * pixel alone, so gathering pixels of different rows into one batch
+ * changes no bit. */
+SR__INLINE void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const int *xs, const int *ys, int lanes,
+                            sr__counters *c, const unsigned F)
+{
+    const sr__shader *sh = rs->shader;
+    sr_framebuffer *fb = rs->fb;
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), half = _mm_set1_ps(0.5f);
+    const unsigned npass = count4(lanes);
+    /* dx and dy exactly as the scalar loop forms them, then the planes */
+    const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(_mm_loadu_si128((const __m128i *)(const void *)xs)), half), pt->ox);
+    const __m128 dy = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(_mm_loadu_si128((const __m128i *)(const void *)ys)), half), pt->oy);
+    __m128 b1 = _mm_add_ps(_mm_add_ps(pt->m10, _mm_mul_ps(pt->m1y, dy)), _mm_mul_ps(pt->m1x, dx));
+    __m128 b2 = _mm_add_ps(_mm_add_ps(pt->m20, _mm_mul_ps(pt->m2y, dy)), _mm_mul_ps(pt->m2x, dx));
+    if (F & RF_PERSPECTIVE) {
+        const __m128 q = _mm_add_ps(_mm_add_ps(pt->q0, _mm_mul_ps(pt->qy, dy)), _mm_mul_ps(pt->qx, dx));
+        const __m128 r = _mm_div_ps(one, q);
+        b1 = _mm_mul_ps(b1, r);
+        b2 = _mm_mul_ps(b2, r);
+    }
+    v3q N = v3q_add(v3q_add(pt->n0, v3q_scale(pt->n1, b1)), v3q_scale(pt->n2, b2));
+    const v3q P = pt->has_p ? v3q_add(v3q_add(pt->p0, v3q_scale(pt->p1, b1)), v3q_scale(pt->p2, b2))
+                            : (v3q){zero, zero, zero};
+    __m128 ok;
+    if (pt->renorm) {
+        N = normalize4(N, pt->face, &ok);
+    } else {
+        const __m128 d = v3q_dot(N, N);
+        ok = _mm_and_ps(_mm_cmpgt_ps(d, _mm_set1_ps(1e-30f)), _mm_cmplt_ps(d, _mm_set1_ps(1e30f)));
+        N = v3q_sel(ok, N, pt->face);
+    }
+    const v3q view_inf = {zero, zero, one};
+    v3q V = view_inf;
+    if (sh->local_viewer) {
+        const __m128 minus0 = _mm_set1_ps(-0.0f);
+        const v3q E = {_mm_xor_ps(P.x, minus0), _mm_xor_ps(P.y, minus0), _mm_xor_ps(P.z, minus0)};
+        V = normalize4(E, view_inf, &ok);
+    }
+    v3q col = pt->base;
+    for (int i = 0; i < sh->light_count; i++) {
+        lane_light tmp;
+        const lane_light *ll = pt->cache + i;
+        if (i >= LANE_LIGHTS) {
+            lane_light_load(&tmp, &sh->lights[i]);
+            ll = &tmp;
+        }
+        col = v3q_add(col, light4(sh, &sh->lights[i], ll, N, P, V, lanes, npass, c));
+    }
+    /* sr__sat (NaN -> 0), then sr__unorm8 */
+    const __m128 sat[3] = {_mm_min_ps(_mm_max_ps(col.x, zero), one), _mm_min_ps(_mm_max_ps(col.y, zero), one),
+                           _mm_min_ps(_mm_max_ps(col.z, zero), one)};
+    const __m128i px = _mm_or_si128(_mm_or_si128(unorm8x4(sat[0]), _mm_slli_epi32(unorm8x4(sat[1]), 8)),
+                                    _mm_or_si128(_mm_slli_epi32(unorm8x4(sat[2]), 16), _mm_set1_epi32((int)0xff000000u)));
+    uint32_t out[4];
+    _mm_storeu_si128((__m128i *)(void *)out, px);
+    const size_t width = (size_t)fb->width;
+    size_t at[4];
+    for (int i = 0; i < 4; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
+    if (lanes == 15) {
+        memcpy(fb->rgba8 + at[0] * 4, &out[0], 4);
+        memcpy(fb->rgba8 + at[1] * 4, &out[1], 4);
+        memcpy(fb->rgba8 + at[2] * 4, &out[2], 4);
+        memcpy(fb->rgba8 + at[3] * 4, &out[3], 4);
+    } else {
+        for (int i = 0; i < 4; i++)
+            if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    }
+    if (fb->color) {
+        float f[3][4];
+        for (int k = 0; k < 3; k++) _mm_storeu_ps(f[k], sat[k]);
+        for (int i = 0; i < 4; i++)
+            if (lanes >> i & 1)
+                for (int k = 0; k < 3; k++) fb->color[at[i] * 3 + (size_t)k] = f[k][i];
+    }
+}
+
+/* The Phong GL variant's rows: rows_simd's traversal and depth test, four
+ * pixels at a time; the pixels that pass go to a queue and are shaded four
+ * at a time whatever row they come from, so the lanes stay full on the
+ * short rows of small triangles. Returns the fragments that passed (all
+ * shaded). */
 SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, int y1,
                                     uint64_t *tested_out, sr__counters *c, const unsigned F)
 {
@@ -434,35 +542,36 @@ SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *t
     const sr__shader *sh = rs->shader;
     const sr_plan *pl = rs->plan;
     const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
-    const bool dwrite = rs->depth_write, renorm = rs->renormalize, has_p = pl->off_position >= 0;
-    const int light_count = sh->light_count;
-    lane_light cache[LANE_LIGHTS];
-    for (int i = 0; i < light_count && i < LANE_LIGHTS; i++) lane_light_load(&cache[i], &sh->lights[i]);
-    const __m128 half = _mm_set1_ps(0.5f), ox = _mm_set1_ps(tri->ox), zx = _mm_set1_ps(tri->zx);
-    const __m128 qx = _mm_set1_ps(tri->qx), m1x = _mm_set1_ps(tri->m1x), m2x = _mm_set1_ps(tri->m2x);
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), s255 = _mm_set1_ps(255.0f);
-    const v3q face = v3q_set(tri->face_normal), base = v3q_set(sh->base), zero3 = {zero, zero, zero};
-    const v3q view_inf = {zero, zero, one};
-    const int on = pl->off_normal, op = has_p ? pl->off_position : 0;
-    const v3q n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
-    const v3q n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
-    const v3q n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
-    const v3q p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
-    const v3q p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
-    const v3q p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
-    const __m128i alpha = _mm_set1_epi32((int)0xff000000u), iota = _mm_set_epi32(3, 2, 1, 0);
+    const bool dwrite = rs->depth_write;
+    phong_tri pt;
+    pt.has_p = pl->off_position >= 0;
+    pt.renorm = rs->renormalize;
+    for (int i = 0; i < sh->light_count && i < LANE_LIGHTS; i++) lane_light_load(&pt.cache[i], &sh->lights[i]);
+    const int on = pl->off_normal, op = pt.has_p ? pl->off_position : 0;
+    pt.n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
+    pt.n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
+    pt.n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
+    pt.p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
+    pt.p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
+    pt.p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
+    pt.face = v3q_set(tri->face_normal);
+    pt.base = v3q_set(sh->base);
+    pt.ox = _mm_set1_ps(tri->ox), pt.oy = _mm_set1_ps(tri->oy);
+    pt.m10 = _mm_set1_ps(tri->m10), pt.m1x = _mm_set1_ps(tri->m1x), pt.m1y = _mm_set1_ps(tri->m1y);
+    pt.m20 = _mm_set1_ps(tri->m20), pt.m2x = _mm_set1_ps(tri->m2x), pt.m2y = _mm_set1_ps(tri->m2y);
+    pt.q0 = _mm_set1_ps(tri->q0), pt.qx = _mm_set1_ps(tri->qx), pt.qy = _mm_set1_ps(tri->qy);
+    const __m128 half = _mm_set1_ps(0.5f), ox = pt.ox, zx = _mm_set1_ps(tri->zx);
+    const __m128i iota = _mm_set_epi32(3, 2, 1, 0);
     const size_t width = (size_t)fb->width;
+    int qx[11] = {0}, qy[11] = {0}, qn = 0; /* the queue: at most 3 + 4, stores of 4 from any */
     uint64_t passed = 0, tested = 0;
     for (int y = y0; y <= y1; y++) {
         int xa = x0, xb = x1;
         if (!row_span(tri, y, &xa, &xb)) continue;
         tested += (uint64_t)(xb - xa + 1);
         const float dy = ((float)y + 0.5f) - tri->oy;
-        const __m128 zr = _mm_set1_ps(tri->z0 + tri->zy * dy), qr = _mm_set1_ps(tri->q0 + tri->qy * dy);
-        const __m128 m1r = _mm_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm_set1_ps(tri->m20 + tri->m2y * dy);
+        const __m128 zr = _mm_set1_ps(tri->z0 + tri->zy * dy);
         float *restrict depth = fb->depth + (size_t)y * width;
-        uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
-        float *restrict fcol = fb->color ? fb->color + (size_t)y * width * 3 : NULL;
         const __m128i end = _mm_set1_epi32(xb + 1);
         for (int x = xa; x <= xb; x += 4) {
             const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), iota);
@@ -481,8 +590,7 @@ SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *t
             }
             const int mask = _mm_movemask_ps(pass);
             if (!mask) continue;
-            const unsigned npass = count4(mask);
-            passed += npass;
+            passed += count4(mask);
             if (dwrite) {
                 const __m128 nd = sel4(pass, z, stored);
                 if (n == 4) {
@@ -492,72 +600,26 @@ SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *t
                     memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
                 }
             }
-            /* the varyings (raster_impl: v0 + b1 d1 + b2 d2), then
-             * shade_pixel's normal and position */
-            __m128 b1 = _mm_add_ps(m1r, _mm_mul_ps(m1x, dx)), b2 = _mm_add_ps(m2r, _mm_mul_ps(m2x, dx));
-            if (F & RF_PERSPECTIVE) {
-                const __m128 r = _mm_div_ps(one, _mm_add_ps(qr, _mm_mul_ps(qx, dx)));
-                b1 = _mm_mul_ps(b1, r);
-                b2 = _mm_mul_ps(b2, r);
-            }
-            v3q N = v3q_add(v3q_add(n0, v3q_scale(n1, b1)), v3q_scale(n2, b2));
-            const v3q P = has_p ? v3q_add(v3q_add(p0, v3q_scale(p1, b1)), v3q_scale(p2, b2)) : zero3;
-            __m128 ok;
-            if (renorm) {
-                N = normalize4(N, face, &ok);
+            /* append the passing lanes (all four: one store each) */
+            if (mask == 15) {
+                _mm_storeu_si128((__m128i *)(void *)(qx + qn), xi);
+                _mm_storeu_si128((__m128i *)(void *)(qy + qn), _mm_set1_epi32(y));
+                qn += 4;
             } else {
-                const __m128 d = v3q_dot(N, N);
-                ok = _mm_and_ps(_mm_cmpgt_ps(d, _mm_set1_ps(1e-30f)), _mm_cmplt_ps(d, _mm_set1_ps(1e30f)));
-                N = v3q_sel(ok, N, face);
+                qx[qn] = x, qy[qn] = y, qn += mask & 1;
+                qx[qn] = x + 1, qy[qn] = y, qn += mask >> 1 & 1;
+                qx[qn] = x + 2, qy[qn] = y, qn += mask >> 2 & 1;
+                qx[qn] = x + 3, qy[qn] = y, qn += mask >> 3 & 1;
             }
-            v3q V = view_inf;
-            if (sh->local_viewer) {
-                const __m128 minus0 = _mm_set1_ps(-0.0f);
-                const v3q E = {_mm_xor_ps(P.x, minus0), _mm_xor_ps(P.y, minus0), _mm_xor_ps(P.z, minus0)};
-                V = normalize4(E, view_inf, &ok);
-            }
-            v3q col = base;
-            for (int i = 0; i < light_count; i++) {
-                lane_light tmp;
-                const lane_light *ll = cache + i;
-                if (i >= LANE_LIGHTS) {
-                    lane_light_load(&tmp, &sh->lights[i]);
-                    ll = &tmp;
-                }
-                col = v3q_add(col, light4(sh, &sh->lights[i], ll, N, P, V, mask, npass, c));
-            }
-            /* sr__sat (NaN -> 0), then sr__unorm8 as in rows_simd */
-            const __m128 sat[3] = {_mm_min_ps(_mm_max_ps(col.x, zero), one), _mm_min_ps(_mm_max_ps(col.y, zero), one),
-                                   _mm_min_ps(_mm_max_ps(col.z, zero), one)};
-            __m128i q[3];
-            for (int k = 0; k < 3; k++) {
-                const __m128 v = _mm_mul_ps(sat[k], s255);
-                const __m128i t = _mm_cvttps_epi32(_mm_add_ps(v, half));
-                q[k] = _mm_and_si128(t, _mm_castps_si128(_mm_cmpge_ps(v, half)));
-            }
-            if (fcol) {
-                float lanes[3][4];
-                for (int k = 0; k < 3; k++) _mm_storeu_ps(lanes[k], sat[k]);
-                for (int i = 0; i < 4; i++)
-                    if (mask >> i & 1)
-                        for (int k = 0; k < 3; k++) fcol[3 * (x + i) + k] = lanes[k][i];
-            }
-            const __m128i px =
-                _mm_or_si128(_mm_or_si128(q[0], _mm_slli_epi32(q[1], 8)), _mm_or_si128(_mm_slli_epi32(q[2], 16), alpha));
-            const __m128i pm = _mm_castps_si128(pass);
-            uint8_t *dst = rgba + (size_t)x * 4;
-            uint8_t tmpc[16] = {0};
-            if (n < 4) memcpy(tmpc, dst, (size_t)n * 4);
-            const __m128i old = _mm_loadu_si128((const __m128i *)(const void *)(n == 4 ? dst : tmpc));
-            const __m128i out = _mm_or_si128(_mm_and_si128(pm, px), _mm_andnot_si128(pm, old));
-            if (n == 4) {
-                _mm_storeu_si128((__m128i *)(void *)dst, out);
-            } else {
-                _mm_storeu_si128((__m128i *)(void *)tmpc, out);
-                memcpy(dst, tmpc, (size_t)n * 4);
+            if (qn >= 4) {
+                phong_batch(rs, &pt, qx, qy, 15, c, F);
+                qn -= 4;
+                _mm_storeu_si128((__m128i *)(void *)qx, _mm_loadu_si128((const __m128i *)(const void *)(qx + 4)));
+                _mm_storeu_si128((__m128i *)(void *)qy, _mm_loadu_si128((const __m128i *)(const void *)(qy + 4)));
             }
         }
     }
+    if (qn > 0) phong_batch(rs, &pt, qx, qy, (1 << qn) - 1, c, F);
     *tested_out += tested;
     return passed;
 }
@@ -698,10 +760,33 @@ static bool phong_gl(const sr__raster_state *rs)
     return !rs->shader->model && !rs->shader->need_tangent && pl->off_tangent < 0 && pl->off_uv < 0;
 }
 
+#if defined(SR__SIMD) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SR_NO_AVX)
+/* The same 4-wide code compiled for AVX, chosen at run time when the CPU
+ * has it: the intrinsics become 3-operand VEX instructions (fewer register
+ * copies); the arithmetic, and so every bit, is the same IEEE single
+ * precision (no FMA: the target adds none and -ffp-contract=off).
+ * -DSR_NO_AVX leaves it out (to test the SSE2 code on an AVX machine). */
+#define SR__AVX_CLONE 1
+__attribute__((target("avx"))) static void raster_phong_gl_avx(const sr__raster_state *rs, const sr__tri *t, int a,
+                                                                int b, int c, int d, sr__raster_counts *k)
+{
+    if (rs->perspective)
+        raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_SIMD);
+    else
+        raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_SIMD);
+}
+#endif
+
 static void raster_phong(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                          sr__raster_counts *k)
 {
     if (phong_gl(rs)) {
+#ifdef SR__AVX_CLONE
+        if (__builtin_cpu_supports("avx")) {
+            raster_phong_gl_avx(rs, t, a, b, c, d, k);
+            return;
+        }
+#endif
         if (rs->perspective)
             raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_SIMD);
         else
