@@ -147,7 +147,8 @@ sr_vec3 sr__shade(const sr__shader *sh, sr_vec3 P, sr_vec3 N, sr_vec3 T, sr_vec3
 
 /* clip.c: clips the polygon in[0..n) against the planes of `planes`
  * (SR__CLIP_* bits); writes at most SR__MAX_CLIP_VERTS vertices to out and
- * returns their count (0: nothing left). */
+ * returns their count (0: nothing left; -1: the result would need more than
+ * SR__MAX_CLIP_VERTS, which only a non-convex or non-planar polygon can). */
 enum {
     SR__CLIP_NEAR = 1, SR__CLIP_FAR = 2, SR__CLIP_LEFT = 4, SR__CLIP_RIGHT = 8,
     SR__CLIP_BOTTOM = 16, SR__CLIP_TOP = 32, SR__CLIP_W = 64
