@@ -43,6 +43,11 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
     if (!mesh) return sr__error(ctx, SR_ERR_NULL, "sr_draw: draw->mesh is NULL");
     if (mesh->vertex_count < 0 || mesh->triangle_count < 0)
         return sr__error(ctx, SR_ERR_INVALID, "sr_draw: negative vertex or triangle count");
+    /* callers may fill an sr_mesh by hand: the limits sr_mesh_* enforce
+     * also keep 3 * triangle_count and the vertex buffer sizes inside int */
+    if (mesh->vertex_count > SR_MESH_MAX_VERTICES || mesh->triangle_count > SR_MESH_MAX_TRIANGLES)
+        return sr__error(ctx, SR_ERR_SIZE, "sr_draw: %d vertices, %d triangles: above the SR_MESH_MAX_* limits",
+                         mesh->vertex_count, mesh->triangle_count);
     if (mesh->vertex_count > 0 && !mesh->positions)
         return sr__error(ctx, SR_ERR_INVALID, "sr_draw: mesh has vertices but no positions");
     if (mesh->triangle_count > 0 && !mesh->indices)

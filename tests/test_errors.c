@@ -86,6 +86,14 @@ static void test_draw_errors(void **state)
     assert_int_equal(sr_draw(ctx, ofb, &scene, &d, NULL), SR_ERR_INVALID);
     assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = (sr_shading)77}, NULL), SR_ERR_INVALID);
     assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .subpixel_bits = 9}, NULL), SR_ERR_RANGE);
+    /* a hand-filled mesh past the limits: 3 * triangle_count would overflow
+     * int, and the arrays behind it are far shorter than the counts say */
+    sr_mesh huge = m;
+    huge.triangle_count = 0x7fffffff;
+    assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &huge}, NULL), SR_ERR_SIZE);
+    huge = m;
+    huge.vertex_count = SR_MESH_MAX_VERTICES + 1;
+    assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &huge}, NULL), SR_ERR_SIZE);
     sr_scene bad = {.view = sr_mat4_identity()};
     bad.view.m[3] = NAN;
     assert_int_equal(sr_draw(ctx, fb, &bad, &d, NULL), SR_ERR_NONFINITE);

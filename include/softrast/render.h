@@ -187,7 +187,8 @@ typedef struct sr_stats {
  * with this draw's counters.
  * Errors (nothing is drawn): SR_ERR_NULL (ctx, fb, scene, draw, mesh),
  * SR_ERR_INVALID (mesh without positions, fb from another context, bad
- * enum), SR_ERR_NONFINITE (a NaN/Inf matrix, light or material value),
+ * enum), SR_ERR_SIZE (more than SR_MESH_MAX_VERTICES or
+ * SR_MESH_MAX_TRIANGLES), SR_ERR_NONFINITE (a NaN/Inf matrix, light or material value),
  * SR_ERR_RANGE (subpixel_bits, a light's cut-off or k < 0), SR_ERR_NOMEM.
  * Bad geometry (NaN vertices, indices out of range) is not an error: those
  * triangles are rejected and counted, everything else draws. */
