@@ -48,6 +48,12 @@ static void test_mul_and_transforms(void **state)
     /* column-major layout: translation in m[12..14] */
     ts_assert_near(t.m[12], 1, 0);
     ts_assert_near(sr_mat4_at(&t, 1, 3), 2, 0);
+    /* transpose: the translation column becomes the bottom row (a transpose
+     * that returned its input would pass the involution check alone) */
+    sr_mat4 tt = sr_mat4_transpose(t);
+    ts_assert_near(tt.m[3], 1, 0);
+    ts_assert_near(tt.m[7], 2, 0);
+    ts_assert_near(tt.m[12], 0, 0);
     assert_mat4_near(sr_mat4_transpose(sr_mat4_transpose(ts)), ts, 0);
 }
 

@@ -514,6 +514,7 @@ static void test_errors(void **state)
 static void test_out_of_memory(void **state)
 {
     (void)state;
+    int nomem = 0, ok = 0;
     for (long fail = 1; fail < 40; fail++) {
         ts_alloc al = {0, 0, 0};
         sr_context *ctx = NULL;
@@ -531,10 +532,15 @@ static void test_out_of_memory(void **state)
         sr_polygon_draw_desc d = {.draw = {.mesh = &m, .shading = SR_SHADING_UNLIT}, .span = SR_SPAN_COLUMNS};
         sr_result r = sr_draw_polygons(ctx, fb, &(sr_scene){0}, &d, NULL);
         assert_true(r == SR_OK || r == SR_ERR_NOMEM);
+        if (r == SR_ERR_NOMEM) nomem++;
+        else ok++;
         sr_framebuffer_destroy(fb);
         sr_context_destroy(ctx);
         assert_int_equal(al.live, 0);
     }
+    /* the walk both hit out-of-memory paths and got past the last allocation */
+    assert_true(nomem > 0);
+    assert_true(ok > 0);
 }
 
 /* The splits: which triangles each mode makes, and the saddle's centre
