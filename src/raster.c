@@ -209,7 +209,10 @@ SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, in
             if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
             const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
             const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(xi), half), ox);
-            const __m128 z = _mm_add_ps(zr, _mm_mul_ps(zx, dx));
+            /* clamped to [0, 1] as in the scalar loop (NaN -> 0: maxps
+             * returns its second operand) */
+            const __m128 z =
+                _mm_min_ps(_mm_max_ps(_mm_add_ps(zr, _mm_mul_ps(zx, dx)), _mm_setzero_ps()), _mm_set1_ps(1.0f));
             __m128 pass = inside;
             if (!always) {
                 __m128 t = _mm_cmpgt_ps(z, stored);
@@ -589,7 +592,10 @@ SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *t
             if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
             const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
             const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(xi), half), ox);
-            const __m128 z = _mm_add_ps(zr, _mm_mul_ps(zx, dx));
+            /* clamped to [0, 1] as in the scalar loop (NaN -> 0: maxps
+             * returns its second operand) */
+            const __m128 z =
+                _mm_min_ps(_mm_max_ps(_mm_add_ps(zr, _mm_mul_ps(zx, dx)), _mm_setzero_ps()), _mm_set1_ps(1.0f));
             __m128 pass = inside;
             if (!always) {
                 __m128 t = _mm_cmpgt_ps(z, stored);
