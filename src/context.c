@@ -68,6 +68,16 @@ sr_result sr__error(sr_context *ctx, sr_result code, const char *fmt, ...)
     return code;
 }
 
+static sr_simd best_simd(void)
+{
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SR_NO_SIMD)
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") ? SR_SIMD_AVX2 : SR_SIMD_SSE2;
+#else
+    return SR_SIMD_NONE;
+#endif
+}
+
 static int online_cores(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
@@ -81,6 +91,7 @@ sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
     *out = NULL;
     sr_context_desc d = desc ? *desc : (sr_context_desc){0};
     if (d.threads < 0 || d.threads > 256) return SR_ERR_RANGE;
+    if ((unsigned)d.simd > SR_SIMD_AVX2) return SR_ERR_RANGE;
     sr_alloc_fn alloc = d.alloc ? d.alloc : default_alloc;
     sr_context *ctx = alloc(d.alloc_user, NULL, sizeof *ctx);
     if (!ctx) return SR_ERR_NOMEM;
@@ -88,6 +99,8 @@ sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
     ctx->alloc = alloc;
     ctx->alloc_user = d.alloc_user;
     ctx->threads = d.threads ? d.threads : online_cores();
+    sr_simd have = best_simd();
+    ctx->simd = d.simd == SR_SIMD_AUTO || d.simd > have ? have : d.simd;
     *out = ctx;
     return SR_OK;
 }
@@ -108,4 +121,9 @@ const char *sr_context_errmsg(const sr_context *ctx)
 int sr_context_threads(const sr_context *ctx)
 {
     return ctx ? ctx->threads : 0;
+}
+
+sr_simd sr_context_simd(const sr_context *ctx)
+{
+    return ctx ? ctx->simd : SR_SIMD_NONE;
 }

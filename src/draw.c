@@ -351,6 +351,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     int tiles_x = (fb->width + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
     int tiles_y = (fb->height + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
     int ntiles = tiles_x * tiles_y;
+    rs.simd = ctx->simd;
     rs.probe = s->draw.probe;
     rs.eye = eye;
     rs.verts = verts;

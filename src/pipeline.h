@@ -121,6 +121,7 @@ typedef struct sr__raster_state {
     bool constant;              /* one colour per triangle */
     bool perspective;           /* perspective-correct varyings */
     int nvar;
+    sr_simd simd;               /* resolved SIMD level (context.h) */
     const sr_probe *probe;      /* probing one pixel (render.h) */
     const sr_vec3 *eye;         /* per vertex, for probe reports */
     const sr__vtx *verts;

@@ -24,6 +24,10 @@
 #if defined(__SSE2__) && !defined(SR_NO_SIMD)
 #include <emmintrin.h>
 #define SR__SIMD 1
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define SR__AVX2 1
+#endif
 #endif
 
 enum {
@@ -431,6 +435,111 @@ SR__INLINE v3q light4(const sr__shader *sh, const sr__light *l, const lane_light
     return sum;
 }
 
+#ifdef SR__AVX2
+/* rows_simd with eight lanes (AVX2, chosen at run time when the CPU has it:
+ * the build itself stays x86-64 baseline). The same expressions in the same
+ * order, no FMA (the target is "avx2" only, and -ffp-contract=off), so the
+ * bytes equal the SSE2 and scalar paths (test_raster checks all three).
+ * Groups are aligned to 8 pixels: they never leave a 64-pixel tile. */
+__attribute__((target("avx2"))) static uint64_t rows_avx2(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0,
+                                                           int x1, int y1, bool always, bool lequal, bool dwrite,
+                                                           uint64_t *tested_out, unsigned F)
+{
+    const __m256 half = _mm256_set1_ps(0.5f), ox = _mm256_set1_ps(tri->ox), zx = _mm256_set1_ps(tri->zx);
+    const __m256 qx = _mm256_set1_ps(tri->qx), m1x = _mm256_set1_ps(tri->m1x), m2x = _mm256_set1_ps(tri->m2x);
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), s255 = _mm256_set1_ps(255.0f);
+    __m256 v0[3], d1[3], d2[3], flat[3];
+    for (int k = 0; k < 3; k++) {
+        v0[k] = _mm256_set1_ps(tri->v0[k]);
+        d1[k] = _mm256_set1_ps(tri->d1[k]);
+        d2[k] = _mm256_set1_ps(tri->d2[k]);
+    }
+    flat[0] = _mm256_set1_ps(tri->flat_color.x);
+    flat[1] = _mm256_set1_ps(tri->flat_color.y);
+    flat[2] = _mm256_set1_ps(tri->flat_color.z);
+    const __m256i alpha = _mm256_set1_epi32((int)0xff000000u), iota = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
+    const size_t width = (size_t)fb->width;
+    const int width_i = fb->width;
+    uint64_t passed = 0, tested = 0;
+    for (int y = y0; y <= y1; y++) {
+        int xa = x0, xb = x1;
+        if (!row_span(tri, y, &xa, &xb)) continue;
+        tested += (uint64_t)(xb - xa + 1);
+        const float dy = ((float)y + 0.5f) - tri->oy;
+        const __m256 zr = _mm256_set1_ps(tri->z0 + tri->zy * dy), qr = _mm256_set1_ps(tri->q0 + tri->qy * dy);
+        const __m256 m1r = _mm256_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm256_set1_ps(tri->m20 + tri->m2y * dy);
+        float *restrict depth = fb->depth + (size_t)y * width;
+        uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
+        const __m256i end = _mm256_set1_epi32(xb + 1), begin = _mm256_set1_epi32(xa - 1);
+        for (int x = xa & ~7; x <= xb; x += 8) {
+            const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), iota);
+            const __m256 inside =
+                _mm256_castsi256_ps(_mm256_and_si256(_mm256_cmpgt_epi32(end, xi), _mm256_cmpgt_epi32(xi, begin)));
+            const int n = width_i - x < 8 ? width_i - x : 8;
+            float tmpd[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            if (n < 8) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
+            const __m256 stored = n == 8 ? _mm256_loadu_ps(depth + x) : _mm256_loadu_ps(tmpd);
+            const __m256 dx = _mm256_sub_ps(_mm256_add_ps(_mm256_cvtepi32_ps(xi), half), ox);
+            const __m256 z = _mm256_add_ps(zr, _mm256_mul_ps(zx, dx));
+            __m256 pass = inside;
+            if (!always) {
+                __m256 t = _mm256_cmp_ps(z, stored, _CMP_GT_OQ);
+                if (lequal) t = _mm256_or_ps(t, _mm256_cmp_ps(z, stored, _CMP_EQ_OQ));
+                pass = _mm256_and_ps(pass, t);
+            }
+            const int mask = _mm256_movemask_ps(pass);
+            if (!mask) continue;
+            passed += (uint64_t)(((0x4332322132212110u >> ((mask & 15) * 4)) & 15u) +
+                                 ((0x4332322132212110u >> ((mask >> 4) * 4)) & 15u));
+            if (dwrite) {
+                const __m256 nd = _mm256_or_ps(_mm256_and_ps(pass, z), _mm256_andnot_ps(pass, stored));
+                if (n == 8) {
+                    _mm256_storeu_ps(depth + x, nd);
+                } else {
+                    _mm256_storeu_ps(tmpd, nd);
+                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
+                }
+            }
+            __m256 c[3];
+            if (F & RF_CONSTANT) {
+                c[0] = flat[0], c[1] = flat[1], c[2] = flat[2];
+            } else {
+                __m256 b1 = _mm256_add_ps(m1r, _mm256_mul_ps(m1x, dx)), b2 = _mm256_add_ps(m2r, _mm256_mul_ps(m2x, dx));
+                if (F & RF_PERSPECTIVE) {
+                    const __m256 r = _mm256_div_ps(one, _mm256_add_ps(qr, _mm256_mul_ps(qx, dx)));
+                    b1 = _mm256_mul_ps(b1, r);
+                    b2 = _mm256_mul_ps(b2, r);
+                }
+                for (int k = 0; k < 3; k++)
+                    c[k] = _mm256_add_ps(_mm256_add_ps(v0[k], _mm256_mul_ps(b1, d1[k])), _mm256_mul_ps(b2, d2[k]));
+            }
+            __m256i q[3];
+            for (int k = 0; k < 3; k++) {
+                const __m256 v = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(c[k], zero), one), s255);
+                const __m256i t = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
+                q[k] = _mm256_and_si256(t, _mm256_castps_si256(_mm256_cmp_ps(v, half, _CMP_GE_OQ)));
+            }
+            const __m256i px = _mm256_or_si256(_mm256_or_si256(q[0], _mm256_slli_epi32(q[1], 8)),
+                                               _mm256_or_si256(_mm256_slli_epi32(q[2], 16), alpha));
+            const __m256i pm = _mm256_castps_si256(pass);
+            uint8_t *dst = rgba + (size_t)x * 4;
+            uint8_t tmpc[32] = {0};
+            if (n < 8) memcpy(tmpc, dst, (size_t)n * 4);
+            const __m256i old = _mm256_loadu_si256((const __m256i *)(const void *)(n == 8 ? dst : tmpc));
+            const __m256i out = _mm256_or_si256(_mm256_and_si256(pm, px), _mm256_andnot_si256(pm, old));
+            if (n == 8) {
+                _mm256_storeu_si256((__m256i *)(void *)dst, out);
+            } else {
+                _mm256_storeu_si256((__m256i *)(void *)tmpc, out);
+                memcpy(dst, tmpc, (size_t)n * 4);
+            }
+        }
+    }
+    *tested_out += tested;
+    return passed;
+}
+#endif
+
 /* The Phong GL variant's rows (rows_simd's traversal, depth test and
  * store); returns the fragments that passed, which are all shaded. */
 SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, int y1,
@@ -595,11 +704,16 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     const size_t width = (size_t)fb->width;
     uint64_t tested = 0, passed = 0;
 #ifdef SR__SIMD
-    if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color) {
-        passed = rows_simd(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
+    if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
+#ifdef SR__AVX2
+        if (rs->simd >= SR_SIMD_AVX2)
+            passed = rows_avx2(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
+        else
+#endif
+            passed = rows_simd(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
         y1 = y0 - 1; /* done: skip the scalar rows */
     }
-    if ((F & RF_SIMD) && (F & RF_PHONG)) { /* writes the float target too */
+    if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */
         passed = rows_phong_simd(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
         counts->pixels_lit += passed;
         y1 = y0 - 1;

@@ -440,7 +440,15 @@ static void test_specialised_equals_general(void **state)
     sr_vec4 col2[NV];
     for (int i = 0; i < NV; i++) col2[i] = sr_v4(col[i].z, col[i].x, 0.5f, 1);
     sr_mesh m2 = ts_mesh(NV, pos, nrm, col2, NV / 3, idx);
-    sr_context *ctx = ts_context();
+  /* every SIMD level the machine has: scalar, SSE2 (4 lanes), AVX2 (8) */
+  for (int level = SR_SIMD_NONE; level <= SR_SIMD_AVX2; level++) {
+    sr_context *ctx = NULL;
+    assert_int_equal(sr_context_create(&(sr_context_desc){.threads = 1, .simd = (sr_simd)level}, &ctx), SR_OK);
+    if ((int)sr_context_simd(ctx) != level) {
+        assert_true((int)sr_context_simd(ctx) < level); /* the CPU lacks it */
+        sr_context_destroy(ctx);
+        continue;
+    }
     sr_framebuffer *a = NULL, *b = NULL;
     assert_int_equal(sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = W, .height = H}, &a), SR_OK);
     assert_int_equal(sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = W, .height = H}, &b), SR_OK);
@@ -476,6 +484,7 @@ static void test_specialised_equals_general(void **state)
     sr_framebuffer_destroy(a);
     sr_framebuffer_destroy(b);
     sr_context_destroy(ctx);
+  }
 }
 
 int main(void)

@@ -23,12 +23,23 @@ extern "C" {
  * It must not call back into softrast. */
 typedef void *(*sr_alloc_fn)(void *user, void *ptr, size_t size);
 
+/* The widest SIMD the raster loops may use. Every level gives the same
+ * bytes (the vector loops compute the scalar expressions lane by lane);
+ * the knob exists for tests and benchmarks. */
+typedef enum sr_simd {
+    SR_SIMD_AUTO = 0,   /* default: the best the CPU has */
+    SR_SIMD_NONE,       /* scalar loops only */
+    SR_SIMD_SSE2,       /* at most 4 lanes (SSE2, the x86-64 baseline) */
+    SR_SIMD_AVX2        /* at most 8 lanes (AVX2, when the CPU has it) */
+} sr_simd;
+
 typedef struct sr_context_desc {
     sr_alloc_fn alloc;  /* default (NULL): the C library's realloc/free */
     void *alloc_user;   /* passed to alloc unchanged */
     int threads;        /* worker threads for drawing; 0 = one per online
                            core; 1 = draw on the calling thread only.
                            Images do not depend on this value. */
+    sr_simd simd;       /* widest SIMD allowed; images do not depend on it */
 } sr_context_desc;
 
 typedef struct sr_context sr_context;
@@ -44,6 +55,9 @@ void sr_context_destroy(sr_context *ctx);
 const char *sr_context_errmsg(const sr_context *ctx);
 /* The resolved thread count (desc.threads with 0 replaced). */
 int sr_context_threads(const sr_context *ctx);
+/* The SIMD level in use: desc.simd limited by what the CPU and the build
+ * have (SR_SIMD_NONE on non-x86 builds). */
+sr_simd sr_context_simd(const sr_context *ctx);
 
 #ifdef __cplusplus
 }
