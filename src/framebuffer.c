@@ -56,7 +56,7 @@ void sr_framebuffer_clear(sr_framebuffer *fb, sr_vec3 color)
     size_t n = (size_t)fb->width * (size_t)fb->height;
     uint8_t px[4] = {sr__unorm8(r), sr__unorm8(g), sr__unorm8(b), 255};
     /* one row by hand, the rest by memcpy (the library's fastest copy);
-     * a grey clear is a plain memset */
+     * a white clear is a plain memset */
     size_t row = (size_t)fb->width * 4;
     if (px[0] == px[1] && px[1] == px[2] && px[2] == 255) {
         memset(fb->rgba8, 255, n * 4);

@@ -286,6 +286,7 @@ int sr_plan_dump(const sr_plan *p, char *buf, size_t size)
                                                "view-vector", "tangent", "uv", "perspective"};
     static const char *const varying_names[] = {"color", "normal", "position", "tangent", "uv"};
     static const char *const shading_names[] = {"gouraud", "flat", "phong", "unlit"};
+    if (!p) return snprintf(buf, size, "plan: (none)\n");
     char eff[256] = "", var[128] = "";
     for (unsigned i = 0; i < sizeof effect_names / sizeof *effect_names; i++)
         if (p->effects & (1u << i)) {

@@ -511,6 +511,11 @@ static void dump(fixture *f, const ts_fx_config *c, char *buf, size_t n)
     int len = sr_plan_dump(&p, buf, n);
     assert_true(len > 0 && (size_t)len < n);
     assert_int_equal((size_t)len, strlen(buf));
+    /* snprintf semantics: the length needed without a buffer, and NULL */
+    assert_int_equal(sr_plan_dump(&p, NULL, 0), len);
+    char none[32];
+    assert_int_equal(sr_plan_dump(NULL, none, sizeof none), (int)strlen("plan: (none)\n"));
+    assert_string_equal(none, "plan: (none)\n");
 }
 
 static void expect_line(const char *dump_text, const char *line)

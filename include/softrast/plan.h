@@ -79,7 +79,8 @@ typedef struct sr_plan {
 /* Derives the plan sr_draw would use. The same validation as sr_draw
  * (errors: SR_ERR_NULL, SR_ERR_INVALID, SR_ERR_NONFINITE, SR_ERR_RANGE). */
 sr_result sr_plan_derive(sr_context *ctx, const sr_scene *scene, const sr_draw_desc *draw, sr_plan *out);
-/* Human-readable dump, snprintf semantics (returns the length it needed). */
+/* Human-readable dump, snprintf semantics (returns the length it needed;
+ * buf may be NULL when size is 0). A NULL plan dumps "plan: (none)". */
 int sr_plan_dump(const sr_plan *plan, char *buf, size_t size);
 /* "constant", "color-affine", ...; "unknown" outside the range. */
 const char *sr_variant_name(int variant);
