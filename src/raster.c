@@ -502,7 +502,9 @@ __attribute__((target("avx2"))) static uint64_t rows_avx2(const sr__tri *tri, sr
             if (n < 8) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
             const __m256 stored = n == 8 ? _mm256_loadu_ps(depth + x) : _mm256_loadu_ps(tmpd);
             const __m256 dx = _mm256_sub_ps(_mm256_add_ps(_mm256_cvtepi32_ps(xi), half), ox);
-            const __m256 z = _mm256_add_ps(zr, _mm256_mul_ps(zx, dx));
+            /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
+            const __m256 z = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(zr, _mm256_mul_ps(zx, dx)), _mm256_setzero_ps()),
+                                           _mm256_set1_ps(1.0f));
             __m256 pass = inside;
             if (!always) {
                 __m256 t = _mm256_cmp_ps(z, stored, _CMP_GT_OQ);
