@@ -33,8 +33,9 @@ enum {
     RF_PERSPECTIVE = 8, /* perspective-correct varyings */
     RF_PROBE = 16,      /* report to rs->probe (one pixel only) */
     RF_SIMD = 32,       /* the 4-wide span loop (specialised variants) */
-    RF_GL = 64          /* Phong with the built-in GL terms only (no model,
+    RF_GL = 64,         /* Phong with the built-in GL terms only (no model,
                            no tangent frame, no uv): lighting inlined */
+    RF_AVX2 = 128       /* with RF_GL | RF_SIMD: the 8-lane AVX2 rows */
 };
 
 /* Phong: renormalise the interpolated normal (unless the knob says not to),
@@ -267,368 +268,153 @@ SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, in
     return passed;
 }
 
-/* ---- Phong, four pixels at a time (the built-in GL terms) ----
- * Each lane runs shade_pixel + sr__shade_impl's expressions in the same
- * order: the varyings, 1/sqrt as _mm_sqrt_ps then _mm_div_ps (correctly
- * rounded like sqrtf and the division, never an rsqrt estimate), each `c ?
- * a : b` as a select on the same comparison (NaN compares false in both),
- * the specular power by the same repeated squaring; powf (a non-integer
- * shininess, a spot exponent) runs per lane through libm itself. So the
- * bytes are those of the scalar general path: test_raster compares them. */
-
-/* Three coordinates of four lanes, passed by value so they stay in
- * registers. */
-typedef struct v3q {
-    __m128 x, y, z;
-} v3q;
-
-static inline v3q v3q_set(sr_vec3 v) { return (v3q){_mm_set1_ps(v.x), _mm_set1_ps(v.y), _mm_set1_ps(v.z)}; }
-static inline v3q v3q_add(v3q a, v3q b) { return (v3q){_mm_add_ps(a.x, b.x), _mm_add_ps(a.y, b.y), _mm_add_ps(a.z, b.z)}; }
-static inline v3q v3q_sub(v3q a, v3q b) { return (v3q){_mm_sub_ps(a.x, b.x), _mm_sub_ps(a.y, b.y), _mm_sub_ps(a.z, b.z)}; }
-static inline v3q v3q_scale(v3q a, __m128 s) { return (v3q){_mm_mul_ps(a.x, s), _mm_mul_ps(a.y, s), _mm_mul_ps(a.z, s)}; }
-static inline v3q v3q_and(v3q a, __m128 m) { return (v3q){_mm_and_ps(a.x, m), _mm_and_ps(a.y, m), _mm_and_ps(a.z, m)}; }
-/* sr_vec3_dot's order: (x x' + y y') + z z' */
-static inline __m128 v3q_dot(v3q a, v3q b)
-{
-    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a.x, b.x), _mm_mul_ps(a.y, b.y)), _mm_mul_ps(a.z, b.z));
-}
-static inline __m128 sel4(__m128 m, __m128 a, __m128 b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
-static inline v3q v3q_sel(__m128 m, v3q a, v3q b) { return (v3q){sel4(m, a.x, b.x), sel4(m, a.y, b.y), sel4(m, a.z, b.z)}; }
+/* ---- Phong with the built-in GL terms, several pixels at a time ----
+ * raster_lanes.h, instantiated here for SSE2 (4 lanes, always available on
+ * x86-64) and, where the compiler can target it, AVX2 (8 lanes, chosen at
+ * run time when the CPU has it). */
 static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
-
-/* sr_vec3_try_normalize lane by lane: v / sqrt(v.v) where 1e-30 < v.v <
- * 1e30, else fallback (written where the scalar code leaves v or
- * substitutes). *ok: the lanes that normalised. */
-static inline v3q normalize4(v3q v, v3q fallback, __m128 *ok)
-{
-    const __m128 d = v3q_dot(v, v);
-    *ok = _mm_and_ps(_mm_cmpgt_ps(d, _mm_set1_ps(1e-30f)), _mm_cmplt_ps(d, _mm_set1_ps(1e30f)));
-    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(d));
-    return v3q_sel(*ok, v3q_scale(v, inv), fallback);
-}
-
-/* powf on the lanes of `lanes` (libm, so the bits are the scalar path's). */
-static __m128 powf4(__m128 base, float exponent, int lanes)
-{
-    float b[4];
-    _mm_storeu_ps(b, base);
-    for (int i = 0; i < 4; i++) b[i] = (lanes >> i & 1) ? powf(b[i], exponent) : 0.0f;
-    return _mm_loadu_ps(b);
-}
-
-/* sr__pow_spec lane by lane. */
-static inline __m128 pow_spec4(__m128 base, const sr__shader *sh, int lanes)
-{
-    const __m128 tiny = _mm_set1_ps(1e-30f);
-    __m128 r;
-    const int p = sh->pow_int;
-    if (p > 0 && (p & (p - 1)) == 0) {
-        /* a power of two (GL's usual 8, 16, 32, ...): the scalar loop only
-         * squares, then multiplies 1 by the last square, exactly */
-        r = base;
-        for (int e = p; e > 1; e >>= 1) r = _mm_andnot_ps(_mm_cmplt_ps(_mm_mul_ps(r, r), tiny), _mm_mul_ps(r, r));
-    } else if (p >= 0) {
-        r = _mm_set1_ps(1.0f);
-        __m128 b = base;
-        for (int e = p; e > 0; e >>= 1) {
-            if (e & 1) r = _mm_mul_ps(r, b);
-            if (e > 1) { /* the last squaring feeds nothing */
-                b = _mm_mul_ps(b, b);
-                b = _mm_andnot_ps(_mm_cmplt_ps(b, tiny), b);
-            }
-        }
-    } else {
-        r = powf4(base, sh->shininess, lanes);
-    }
-    r = _mm_andnot_ps(_mm_cmplt_ps(r, tiny), r);
-    return _mm_and_ps(_mm_cmpgt_ps(base, _mm_setzero_ps()), r);
-}
-
-/* sr__unorm8 of four values already in [0, 1] (rows_simd's steps). */
-static inline __m128i unorm8x4(__m128 c)
-{
-    const __m128 half = _mm_set1_ps(0.5f), v = _mm_mul_ps(c, _mm_set1_ps(255.0f));
-    return _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(v, half)), _mm_castps_si128(_mm_cmpge_ps(v, half)));
-}
-
-/* One light's broadcast constants, loaded once per triangle. */
-typedef struct lane_light {
-    v3q pos, to_light, spot_dir, half_inf, ambient, diffuse, specular;
-    __m128 k0, k1, k2, cos_cutoff, cos_inner, inner_range;
-} lane_light;
-/* lights beyond this many are broadcast per quad rather than per triangle */
+/* lights beyond this many are broadcast per batch rather than per triangle */
 #define LANE_LIGHTS 4
 
-static void lane_light_load(lane_light *o, const sr__light *l)
-{
-    o->pos = v3q_set(l->position);
-    o->to_light = v3q_set(l->to_light);
-    o->spot_dir = v3q_set(l->spot_dir);
-    o->half_inf = v3q_set(l->half_inf);
-    o->ambient = v3q_set(l->ambient_term);
-    o->diffuse = v3q_set(l->diffuse_product);
-    o->specular = v3q_set(l->specular_product);
-    o->k0 = _mm_set1_ps(l->k0);
-    o->k1 = _mm_set1_ps(l->k1);
-    o->k2 = _mm_set1_ps(l->k2);
-    o->cos_cutoff = _mm_set1_ps(l->cos_cutoff);
-    o->cos_inner = _mm_set1_ps(l->cos_inner);
-    o->inner_range = _mm_set1_ps(l->cos_inner - l->cos_cutoff);
-}
+#define PL(name) name##_4
+#define PL_W 4
+#define PL_FN SR__INLINE
+#define PL_TARGET
+#define PL_V __m128
+#define PL_I __m128i
+#define PL_ADD _mm_add_ps
+#define PL_SUB _mm_sub_ps
+#define PL_MUL _mm_mul_ps
+#define PL_DIV _mm_div_ps
+#define PL_SQRT _mm_sqrt_ps
+#define PL_MIN _mm_min_ps
+#define PL_MAX _mm_max_ps
+#define PL_AND _mm_and_ps
+#define PL_ANDNOT _mm_andnot_ps
+#define PL_OR _mm_or_ps
+#define PL_XOR _mm_xor_ps
+#define PL_GT _mm_cmpgt_ps
+#define PL_LT _mm_cmplt_ps
+#define PL_GE _mm_cmpge_ps
+#define PL_EQ _mm_cmpeq_ps
+#define PL_SET1 _mm_set1_ps
+#define PL_ZERO _mm_setzero_ps
+#define PL_MOVEMASK _mm_movemask_ps
+#define PL_COUNT count4
+#define PL_LOADU _mm_loadu_ps
+#define PL_STOREU _mm_storeu_ps
+#define PL_ITOF _mm_cvtepi32_ps
+#define PL_FTOI _mm_cvttps_epi32
+#define PL_SET1I _mm_set1_epi32
+#define PL_SLLI _mm_slli_epi32
+#define PL_ORI _mm_or_si128
+#define PL_ANDI _mm_and_si128
+#define PL_F2I _mm_castps_si128
+#define PL_I2F _mm_castsi128_ps
+#define PL_ADDI _mm_add_epi32
+#define PL_LTI(a, b) _mm_cmpgt_epi32(b, a)
+#define PL_LOADUI(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+#define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
+#define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
+#include "raster_lanes.h"
+#undef PL
+#undef PL_W
+#undef PL_FN
+#undef PL_TARGET
+#undef PL_V
+#undef PL_I
+#undef PL_ADD
+#undef PL_SUB
+#undef PL_MUL
+#undef PL_DIV
+#undef PL_SQRT
+#undef PL_MIN
+#undef PL_MAX
+#undef PL_AND
+#undef PL_ANDNOT
+#undef PL_OR
+#undef PL_XOR
+#undef PL_GT
+#undef PL_LT
+#undef PL_GE
+#undef PL_EQ
+#undef PL_SET1
+#undef PL_ZERO
+#undef PL_MOVEMASK
+#undef PL_COUNT
+#undef PL_LOADU
+#undef PL_STOREU
+#undef PL_ITOF
+#undef PL_FTOI
+#undef PL_SET1I
+#undef PL_SLLI
+#undef PL_ORI
+#undef PL_ANDI
+#undef PL_F2I
+#undef PL_I2F
+#undef PL_ADDI
+#undef PL_LTI
+#undef PL_LOADUI
+#undef PL_STOREUI
+#undef PL_IOTA
 
-/* What light l adds at four points (sr__shade_impl's loop body with
- * sr__light_sample and sr__gl_terms). mask: the lanes that passed the
- * depth test, for the counters and the libm lanes. */
-SR__INLINE v3q light4(const sr__shader *sh, const sr__light *l, const lane_light *ll, v3q N, v3q P, v3q V, int mask,
-                      unsigned npass, sr__counters *c)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SR_NO_AVX)
+#define SR__AVX2 1
+#include <immintrin.h>
+#define PL(name) name##_8
+#define PL_W 8
+#define PL_TARGET __attribute__((target("avx2")))
+#define PL_FN static inline __attribute__((always_inline, target("avx2")))
+#define PL_V __m256
+#define PL_I __m256i
+#define PL_ADD _mm256_add_ps
+#define PL_SUB _mm256_sub_ps
+#define PL_MUL _mm256_mul_ps
+#define PL_DIV _mm256_div_ps
+#define PL_SQRT _mm256_sqrt_ps
+#define PL_MIN _mm256_min_ps
+#define PL_MAX _mm256_max_ps
+#define PL_AND _mm256_and_ps
+#define PL_ANDNOT _mm256_andnot_ps
+#define PL_OR _mm256_or_ps
+#define PL_XOR _mm256_xor_ps
+/* the ordered predicates: false on NaN, as cmpltps and friends */
+#define PL_GT(a, b) _mm256_cmp_ps(a, b, _CMP_GT_OQ)
+#define PL_LT(a, b) _mm256_cmp_ps(a, b, _CMP_LT_OQ)
+#define PL_GE(a, b) _mm256_cmp_ps(a, b, _CMP_GE_OQ)
+#define PL_EQ(a, b) _mm256_cmp_ps(a, b, _CMP_EQ_OQ)
+#define PL_SET1 _mm256_set1_ps
+#define PL_ZERO _mm256_setzero_ps
+#define PL_MOVEMASK _mm256_movemask_ps
+#define PL_COUNT(m) (count4((m) & 15) + count4((m) >> 4))
+#define PL_LOADU _mm256_loadu_ps
+#define PL_STOREU _mm256_storeu_ps
+#define PL_ITOF _mm256_cvtepi32_ps
+#define PL_FTOI _mm256_cvttps_epi32
+#define PL_SET1I _mm256_set1_epi32
+#define PL_SLLI _mm256_slli_epi32
+#define PL_ORI _mm256_or_si256
+#define PL_ANDI _mm256_and_si256
+#define PL_F2I _mm256_castps_si256
+#define PL_I2F _mm256_castsi256_ps
+#define PL_ADDI _mm256_add_epi32
+#define PL_LTI(a, b) _mm256_cmpgt_epi32(b, a)
+#define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+#define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
+#define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
+#include "raster_lanes.h"
+/* entry points with the flags fixed, callable from baseline code */
+SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_persp(const sr__raster_state *rs, const sr__tri *tri, int x0,
+                                                           int y0, int x1, int y1, uint64_t *tested, sr__counters *c)
 {
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), minus0 = _mm_set1_ps(-0.0f);
-    v3q L;
-    __m128 att = one, spot = one, lit = _mm_castsi128_ps(_mm_set1_epi32(-1));
-    if (l->kind == SR_LIGHT_DIRECTIONAL) {
-        L = ll->to_light;
-    } else {
-        const v3q vp = v3q_sub(ll->pos, P);
-        const __m128 d = _mm_sqrt_ps(v3q_dot(vp, vp));
-        L = v3q_and(v3q_scale(vp, _mm_div_ps(one, d)), _mm_cmpgt_ps(d, _mm_set1_ps(1e-6f)));
-        if (l->attenuation) {
-            c->attenuation_evals += npass;
-            const __m128 den = _mm_add_ps(ll->k0, _mm_mul_ps(d, _mm_add_ps(ll->k1, _mm_mul_ps(d, ll->k2))));
-            att = sel4(_mm_cmpgt_ps(den, _mm_set1_ps(1e-30f)), _mm_div_ps(one, den), _mm_set1_ps(1e30f));
-        }
-        if (l->cone) {
-            c->spot_tests += npass;
-            const __m128 sd = _mm_max_ps(_mm_xor_ps(v3q_dot(L, ll->spot_dir), minus0), zero);
-            lit = _mm_cmpge_ps(sd, ll->cos_cutoff);
-            __m128 f = one;
-            if (l->spot_exponent != 0.0f) f = powf4(sd, l->spot_exponent, mask & _mm_movemask_ps(lit));
-            if (l->smooth_edge) {
-                __m128 t = _mm_div_ps(_mm_sub_ps(sd, ll->cos_cutoff), ll->inner_range);
-                t = _mm_min_ps(_mm_max_ps(t, zero), one);
-                const __m128 s =
-                    _mm_mul_ps(_mm_mul_ps(t, t), _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(_mm_set1_ps(2.0f), t)));
-                f = sel4(_mm_cmplt_ps(sd, ll->cos_inner), _mm_mul_ps(f, s), f);
-            }
-            spot = _mm_and_ps(lit, f);
-        }
-    }
-    const __m128 k = _mm_mul_ps(att, spot);
-    v3q sum = v3q_scale(ll->ambient, k); /* a_m a_l att spot, + the model terms below */
-    if (l->eval) {
-        const unsigned nlit = l->cone ? count4(mask & _mm_movemask_ps(lit)) : npass;
-        c->light_evals[l->kind] += nlit;
-        if (l->specular_on) c->specular_evals += nlit;
-        const __m128 ndl = v3q_dot(N, L);
-        const __m128 front = _mm_and_ps(lit, _mm_cmpgt_ps(ndl, zero));
-        const v3q dif = v3q_scale(v3q_and(v3q_scale(ll->diffuse, ndl), front), k);
-        v3q spe = {zero, zero, zero};
-        if (l->specular_on) {
-            v3q h;
-            __m128 hok = front;
-            if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
-                h = ll->half_inf;
-            } else {
-                /* where 1/sqrt fails the scalar code returns no specular:
-                 * those lanes are masked below, h itself needs no select */
-                h = v3q_add(L, V);
-                const __m128 dh = v3q_dot(h, h);
-                hok = _mm_and_ps(hok, _mm_and_ps(_mm_cmpgt_ps(dh, _mm_set1_ps(1e-30f)),
-                                                 _mm_cmplt_ps(dh, _mm_set1_ps(1e30f))));
-                h = v3q_scale(h, _mm_div_ps(one, _mm_sqrt_ps(dh)));
-            }
-            const __m128 sp = pow_spec4(v3q_dot(N, h), sh, mask & _mm_movemask_ps(hok));
-            spe = v3q_and(v3q_scale(ll->specular, sp), hok);
-        }
-        sum = v3q_add(sum, v3q_add(dif, v3q_scale(spe, k)));
-    } else {
-        /* amb + (0 k + 0 k): the zeros add nothing but may flip a -0 */
-        const v3q z = {zero, zero, zero};
-        sum = v3q_add(sum, v3q_add(v3q_scale(z, k), v3q_scale(z, k)));
-    }
-    return sum;
+    return rows_phong_8(rs, tri, x0, y0, x1, y1, tested, c, RF_PHONG | RF_GL | RF_PERSPECTIVE);
 }
-
-/* A triangle's constants for the 4-wide Phong pixels, broadcast once. */
-typedef struct phong_tri {
-    v3q n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
-    v3q face, base;
-    __m128 ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
-    bool has_p, renorm;
-    lane_light cache[LANE_LIGHTS];
-} phong_tri;
-
-/* Shades the queued pixels (xs[i], ys[i]) for the lanes of `lanes` and
- * writes them: the varyings of raster_impl, shade_pixel's normal, the
- * lights, the output of sr__write_pixel. Every value is a function of the
- * pixel alone, so gathering pixels of different rows into one batch
- * changes no bit. */
-SR__INLINE void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const int *xs, const int *ys, int lanes,
-                            sr__counters *c, const unsigned F)
+SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_affine(const sr__raster_state *rs, const sr__tri *tri, int x0,
+                                                            int y0, int x1, int y1, uint64_t *tested, sr__counters *c)
 {
-    const sr__shader *sh = rs->shader;
-    sr_framebuffer *fb = rs->fb;
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), half = _mm_set1_ps(0.5f);
-    const unsigned npass = count4(lanes);
-    /* dx and dy exactly as the scalar loop forms them, then the planes */
-    const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(_mm_loadu_si128((const __m128i *)(const void *)xs)), half), pt->ox);
-    const __m128 dy = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(_mm_loadu_si128((const __m128i *)(const void *)ys)), half), pt->oy);
-    __m128 b1 = _mm_add_ps(_mm_add_ps(pt->m10, _mm_mul_ps(pt->m1y, dy)), _mm_mul_ps(pt->m1x, dx));
-    __m128 b2 = _mm_add_ps(_mm_add_ps(pt->m20, _mm_mul_ps(pt->m2y, dy)), _mm_mul_ps(pt->m2x, dx));
-    if (F & RF_PERSPECTIVE) {
-        const __m128 q = _mm_add_ps(_mm_add_ps(pt->q0, _mm_mul_ps(pt->qy, dy)), _mm_mul_ps(pt->qx, dx));
-        const __m128 r = _mm_div_ps(one, q);
-        b1 = _mm_mul_ps(b1, r);
-        b2 = _mm_mul_ps(b2, r);
-    }
-    v3q N = v3q_add(v3q_add(pt->n0, v3q_scale(pt->n1, b1)), v3q_scale(pt->n2, b2));
-    const v3q P = pt->has_p ? v3q_add(v3q_add(pt->p0, v3q_scale(pt->p1, b1)), v3q_scale(pt->p2, b2))
-                            : (v3q){zero, zero, zero};
-    __m128 ok;
-    if (pt->renorm) {
-        N = normalize4(N, pt->face, &ok);
-    } else {
-        const __m128 d = v3q_dot(N, N);
-        ok = _mm_and_ps(_mm_cmpgt_ps(d, _mm_set1_ps(1e-30f)), _mm_cmplt_ps(d, _mm_set1_ps(1e30f)));
-        N = v3q_sel(ok, N, pt->face);
-    }
-    const v3q view_inf = {zero, zero, one};
-    v3q V = view_inf;
-    if (sh->local_viewer) {
-        const __m128 minus0 = _mm_set1_ps(-0.0f);
-        const v3q E = {_mm_xor_ps(P.x, minus0), _mm_xor_ps(P.y, minus0), _mm_xor_ps(P.z, minus0)};
-        V = normalize4(E, view_inf, &ok);
-    }
-    v3q col = pt->base;
-    for (int i = 0; i < sh->light_count; i++) {
-        lane_light tmp;
-        const lane_light *ll = pt->cache + i;
-        if (i >= LANE_LIGHTS) {
-            lane_light_load(&tmp, &sh->lights[i]);
-            ll = &tmp;
-        }
-        col = v3q_add(col, light4(sh, &sh->lights[i], ll, N, P, V, lanes, npass, c));
-    }
-    /* sr__sat (NaN -> 0), then sr__unorm8 */
-    const __m128 sat[3] = {_mm_min_ps(_mm_max_ps(col.x, zero), one), _mm_min_ps(_mm_max_ps(col.y, zero), one),
-                           _mm_min_ps(_mm_max_ps(col.z, zero), one)};
-    const __m128i px = _mm_or_si128(_mm_or_si128(unorm8x4(sat[0]), _mm_slli_epi32(unorm8x4(sat[1]), 8)),
-                                    _mm_or_si128(_mm_slli_epi32(unorm8x4(sat[2]), 16), _mm_set1_epi32((int)0xff000000u)));
-    uint32_t out[4];
-    _mm_storeu_si128((__m128i *)(void *)out, px);
-    const size_t width = (size_t)fb->width;
-    size_t at[4];
-    for (int i = 0; i < 4; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
-    if (lanes == 15) {
-        memcpy(fb->rgba8 + at[0] * 4, &out[0], 4);
-        memcpy(fb->rgba8 + at[1] * 4, &out[1], 4);
-        memcpy(fb->rgba8 + at[2] * 4, &out[2], 4);
-        memcpy(fb->rgba8 + at[3] * 4, &out[3], 4);
-    } else {
-        for (int i = 0; i < 4; i++)
-            if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
-    }
-    if (fb->color) {
-        float f[3][4];
-        for (int k = 0; k < 3; k++) _mm_storeu_ps(f[k], sat[k]);
-        for (int i = 0; i < 4; i++)
-            if (lanes >> i & 1)
-                for (int k = 0; k < 3; k++) fb->color[at[i] * 3 + (size_t)k] = f[k][i];
-    }
+    return rows_phong_8(rs, tri, x0, y0, x1, y1, tested, c, RF_PHONG | RF_GL);
 }
-
-/* The Phong GL variant's rows: rows_simd's traversal and depth test, four
- * pixels at a time; the pixels that pass go to a queue and are shaded four
- * at a time whatever row they come from, so the lanes stay full on the
- * short rows of small triangles. Returns the fragments that passed (all
- * shaded). */
-SR__INLINE uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, int y1,
-                                    uint64_t *tested_out, sr__counters *c, const unsigned F)
-{
-    sr_framebuffer *fb = rs->fb;
-    const sr__shader *sh = rs->shader;
-    const sr_plan *pl = rs->plan;
-    const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
-    const bool dwrite = rs->depth_write;
-    phong_tri pt;
-    pt.has_p = pl->off_position >= 0;
-    pt.renorm = rs->renormalize;
-    for (int i = 0; i < sh->light_count && i < LANE_LIGHTS; i++) lane_light_load(&pt.cache[i], &sh->lights[i]);
-    const int on = pl->off_normal, op = pt.has_p ? pl->off_position : 0;
-    pt.n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
-    pt.n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
-    pt.n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
-    pt.p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
-    pt.p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
-    pt.p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
-    pt.face = v3q_set(tri->face_normal);
-    pt.base = v3q_set(sh->base);
-    pt.ox = _mm_set1_ps(tri->ox), pt.oy = _mm_set1_ps(tri->oy);
-    pt.m10 = _mm_set1_ps(tri->m10), pt.m1x = _mm_set1_ps(tri->m1x), pt.m1y = _mm_set1_ps(tri->m1y);
-    pt.m20 = _mm_set1_ps(tri->m20), pt.m2x = _mm_set1_ps(tri->m2x), pt.m2y = _mm_set1_ps(tri->m2y);
-    pt.q0 = _mm_set1_ps(tri->q0), pt.qx = _mm_set1_ps(tri->qx), pt.qy = _mm_set1_ps(tri->qy);
-    const __m128 half = _mm_set1_ps(0.5f), ox = pt.ox, zx = _mm_set1_ps(tri->zx);
-    const __m128i iota = _mm_set_epi32(3, 2, 1, 0);
-    const size_t width = (size_t)fb->width;
-    int qx[11] = {0}, qy[11] = {0}, qn = 0; /* the queue: at most 3 + 4, stores of 4 from any */
-    uint64_t passed = 0, tested = 0;
-    for (int y = y0; y <= y1; y++) {
-        int xa = x0, xb = x1;
-        if (!row_span(tri, y, &xa, &xb)) continue;
-        tested += (uint64_t)(xb - xa + 1);
-        const float dy = ((float)y + 0.5f) - tri->oy;
-        const __m128 zr = _mm_set1_ps(tri->z0 + tri->zy * dy);
-        float *restrict depth = fb->depth + (size_t)y * width;
-        const __m128i end = _mm_set1_epi32(xb + 1);
-        for (int x = xa; x <= xb; x += 4) {
-            const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), iota);
-            const __m128 inside = _mm_castsi128_ps(_mm_cmplt_epi32(xi, end));
-            const int n = xb - x + 1 < 4 ? xb - x + 1 : 4;
-            float tmpd[4] = {0, 0, 0, 0};
-            if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
-            const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
-            const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(xi), half), ox);
-            const __m128 z = _mm_add_ps(zr, _mm_mul_ps(zx, dx));
-            __m128 pass = inside;
-            if (!always) {
-                __m128 t = _mm_cmpgt_ps(z, stored);
-                if (lequal) t = _mm_or_ps(t, _mm_cmpeq_ps(z, stored));
-                pass = _mm_and_ps(pass, t);
-            }
-            const int mask = _mm_movemask_ps(pass);
-            if (!mask) continue;
-            passed += count4(mask);
-            if (dwrite) {
-                const __m128 nd = sel4(pass, z, stored);
-                if (n == 4) {
-                    _mm_storeu_ps(depth + x, nd);
-                } else {
-                    _mm_storeu_ps(tmpd, nd);
-                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
-                }
-            }
-            /* append the passing lanes (all four: one store each) */
-            if (mask == 15) {
-                _mm_storeu_si128((__m128i *)(void *)(qx + qn), xi);
-                _mm_storeu_si128((__m128i *)(void *)(qy + qn), _mm_set1_epi32(y));
-                qn += 4;
-            } else {
-                qx[qn] = x, qy[qn] = y, qn += mask & 1;
-                qx[qn] = x + 1, qy[qn] = y, qn += mask >> 1 & 1;
-                qx[qn] = x + 2, qy[qn] = y, qn += mask >> 2 & 1;
-                qx[qn] = x + 3, qy[qn] = y, qn += mask >> 3 & 1;
-            }
-            if (qn >= 4) {
-                phong_batch(rs, &pt, qx, qy, 15, c, F);
-                qn -= 4;
-                _mm_storeu_si128((__m128i *)(void *)qx, _mm_loadu_si128((const __m128i *)(const void *)(qx + 4)));
-                _mm_storeu_si128((__m128i *)(void *)qy, _mm_loadu_si128((const __m128i *)(const void *)(qy + 4)));
-            }
-        }
-    }
-    if (qn > 0) phong_batch(rs, &pt, qx, qy, (1 << qn) - 1, c, F);
-    *tested_out += tested;
-    return passed;
-}
+#endif
 #endif
 
 SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
@@ -662,7 +448,13 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
         y1 = y0 - 1; /* done: skip the scalar rows */
     }
     if ((F & RF_SIMD) && (F & RF_PHONG)) { /* writes the float target too */
-        passed = rows_phong_simd(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
+#ifdef SR__AVX2
+        if (F & RF_AVX2)
+            passed = (F & RF_PERSPECTIVE) ? rows_phong_8_persp(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
+                                          : rows_phong_8_affine(rs, tri, x0, y0, x1, y1, &tested, &counts->shade);
+        else
+#endif
+            passed = rows_phong_4(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
         counts->pixels_lit += passed;
         y1 = y0 - 1;
     }
@@ -766,30 +558,16 @@ static bool phong_gl(const sr__raster_state *rs)
     return !rs->shader->model && !rs->shader->need_tangent && pl->off_tangent < 0 && pl->off_uv < 0;
 }
 
-#if defined(SR__SIMD) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SR_NO_AVX)
-/* The same 4-wide code compiled for AVX, chosen at run time when the CPU
- * has it: the intrinsics become 3-operand VEX instructions (fewer register
- * copies); the arithmetic, and so every bit, is the same IEEE single
- * precision (no FMA: the target adds none and -ffp-contract=off).
- * -DSR_NO_AVX leaves it out (to test the SSE2 code on an AVX machine). */
-#define SR__AVX_CLONE 1
-__attribute__((target("avx"))) static void raster_phong_gl_avx(const sr__raster_state *rs, const sr__tri *t, int a,
-                                                                int b, int c, int d, sr__raster_counts *k)
-{
-    if (rs->perspective)
-        raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_SIMD);
-    else
-        raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_SIMD);
-}
-#endif
-
 static void raster_phong(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,
                          sr__raster_counts *k)
 {
     if (phong_gl(rs)) {
-#ifdef SR__AVX_CLONE
-        if (__builtin_cpu_supports("avx")) {
-            raster_phong_gl_avx(rs, t, a, b, c, d, k);
+#ifdef SR__AVX2
+        if (__builtin_cpu_supports("avx2")) {
+            if (rs->perspective)
+                raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_SIMD | RF_AVX2);
+            else
+                raster_impl(rs, t, a, b, c, d, k, RF_PHONG | RF_GL | RF_SIMD | RF_AVX2);
             return;
         }
 #endif

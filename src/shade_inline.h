@@ -16,7 +16,7 @@
  * repeated squaring: faster than powf and the same bits on every libm.
  * Base <= 0 gives 0, including 0^0 (Mesa's convention: no highlight where
  * N.H <= 0, whatever the shininess). Tiny results flush to 0 (no denormals).
- * raster.c's 4-wide Phong repeats these steps lane by lane. */
+ * raster_lanes.h repeats these steps lane by lane. */
 SR__INLINE float sr__pow_spec(float base, float exponent, int pow_int)
 {
     if (!(base > 0.0f)) return 0.0f;

@@ -1,9 +1,11 @@
 /* test_raster_phong.c: the fast Phong variant (the built-in GL terms inlined,
- * four pixels at a time with SSE2; the scalar rows in a SR_NO_SIMD build)
+ * 8 pixels at a time with AVX2 where the CPU has it, else 4 with SSE2 (a
+ * -DSR_NO_AVX build tests those on an AVX2 machine); the scalar rows in a
+ * -DSR_NO_SIMD build)
  * gives byte for byte what the general path (force_general: the plain
  * scalar sr__shade) gives, over a matrix of scenes: point, directional and
  * spot lights (hard and smooth cones, with and without a spot exponent),
- * more lights than the 4-wide code caches, attenuation on and off, specular
+ * more lights than the lane code caches, attenuation on and off, specular
  * on, off and with a non-integer shininess (powf lane by lane), local and
  * infinite viewer, perspective and orthographic, renormalisation on and
  * off, each depth function. Framebuffers with and without the float target
@@ -57,7 +59,7 @@ static int lights_for(int set, sr_light *out)
         out[0] = l;
         return 1;
     default: {
-        /* six: more than the 4-wide code broadcasts once per triangle */
+        /* six: more than the lane code broadcasts once per triangle */
         out[0] = point;
         out[1] = point;
         out[1].kind = SR_LIGHT_DIRECTIONAL, out[1].direction = sr_v3(0.6f, -0.2f, -1);

@@ -1,0 +1,402 @@
+/* raster_lanes.h: the Phong variant's pixels for the built-in GL terms, PL_W
+ * at a time (raster.c includes this twice: SSE2 with 4 lanes, and AVX2
+ * with 8 lanes for the CPUs that have it). The includer defines PL_W, the
+ * vector types PL_V / PL_I, the operations PL_ADD ... (one intrinsic each),
+ * PL_FN / PL_TARGET (the function attributes) and PL(name) (the name of
+ * this instance's copy of `name`).
+ *
+ * Each lane runs shade_pixel + sr__shade_impl's expressions in the same
+ * order: the varyings, 1/sqrt as PL_SQRT then PL_DIV (correctly rounded
+ * like sqrtf and the division, never an rsqrt estimate), each `c ? a : b`
+ * as a select on the same comparison (NaN compares false in both), the
+ * specular power by the same repeated squaring; powf (a non-integer
+ * shininess, a spot exponent) runs per lane through libm itself. Both
+ * widths are the same IEEE single-precision operations (no FMA: the
+ * targets add none and -ffp-contract=off), so the bytes are those of the
+ * scalar general path: tests/test_raster_phong.c compares them.
+ */
+#define v3q PL(v3q)
+#define v3q_set PL(v3q_set)
+#define v3q_add PL(v3q_add)
+#define v3q_sub PL(v3q_sub)
+#define v3q_scale PL(v3q_scale)
+#define v3q_and PL(v3q_and)
+#define v3q_dot PL(v3q_dot)
+#define v3q_sel1 PL(v3q_sel1)
+#define v3q_sel PL(v3q_sel)
+#define v3q_normalize PL(v3q_normalize)
+#define lanes_powf PL(lanes_powf)
+#define lanes_pow_spec PL(lanes_pow_spec)
+#define lanes_unorm8 PL(lanes_unorm8)
+#define lane_light PL(lane_light)
+#define lane_light_load PL(lane_light_load)
+#define lanes_light PL(lanes_light)
+#define phong_tri PL(phong_tri)
+#define phong_batch PL(phong_batch)
+#define rows_phong_simd PL(rows_phong)
+#define PL_ALL ((1 << PL_W) - 1)
+
+/* Three coordinates of PL_W lanes, passed by value so they stay in
+ * registers. */
+typedef struct v3q {
+    PL_V x, y, z;
+} v3q;
+
+PL_FN v3q v3q_set(sr_vec3 v) { return (v3q){PL_SET1(v.x), PL_SET1(v.y), PL_SET1(v.z)}; }
+PL_FN v3q v3q_add(v3q a, v3q b) { return (v3q){PL_ADD(a.x, b.x), PL_ADD(a.y, b.y), PL_ADD(a.z, b.z)}; }
+PL_FN v3q v3q_sub(v3q a, v3q b) { return (v3q){PL_SUB(a.x, b.x), PL_SUB(a.y, b.y), PL_SUB(a.z, b.z)}; }
+PL_FN v3q v3q_scale(v3q a, PL_V s) { return (v3q){PL_MUL(a.x, s), PL_MUL(a.y, s), PL_MUL(a.z, s)}; }
+PL_FN v3q v3q_and(v3q a, PL_V m) { return (v3q){PL_AND(a.x, m), PL_AND(a.y, m), PL_AND(a.z, m)}; }
+/* sr_vec3_dot's order: (x x' + y y') + z z' */
+PL_FN PL_V v3q_dot(v3q a, v3q b)
+{
+    return PL_ADD(PL_ADD(PL_MUL(a.x, b.x), PL_MUL(a.y, b.y)), PL_MUL(a.z, b.z));
+}
+PL_FN PL_V v3q_sel1(PL_V m, PL_V a, PL_V b) { return PL_OR(PL_AND(m, a), PL_ANDNOT(m, b)); }
+PL_FN v3q v3q_sel(PL_V m, v3q a, v3q b) { return (v3q){v3q_sel1(m, a.x, b.x), v3q_sel1(m, a.y, b.y), v3q_sel1(m, a.z, b.z)}; }
+
+/* sr_vec3_try_normalize lane by lane: v / sqrt(v.v) where 1e-30 < v.v <
+ * 1e30, else fallback (written where the scalar code leaves v or
+ * substitutes). *ok: the lanes that normalised. */
+PL_FN v3q v3q_normalize(v3q v, v3q fallback, PL_V *ok)
+{
+    const PL_V d = v3q_dot(v, v);
+    *ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
+    const PL_V inv = PL_DIV(PL_SET1(1.0f), PL_SQRT(d));
+    return v3q_sel(*ok, v3q_scale(v, inv), fallback);
+}
+
+/* powf on the lanes of `lanes` (libm, so the bits are the scalar path's). */
+PL_TARGET static PL_V lanes_powf(PL_V base, float exponent, int lanes)
+{
+    float b[PL_W];
+    PL_STOREU(b, base);
+    for (int i = 0; i < PL_W; i++) b[i] = (lanes >> i & 1) ? powf(b[i], exponent) : 0.0f;
+    return PL_LOADU(b);
+}
+
+/* sr__pow_spec lane by lane. */
+PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, int lanes)
+{
+    const PL_V tiny = PL_SET1(1e-30f);
+    PL_V r;
+    const int p = sh->pow_int;
+    if (p > 0 && (p & (p - 1)) == 0) {
+        /* a power of two (GL's usual 8, 16, 32, ...): the scalar loop only
+         * squares, then multiplies 1 by the last square, exactly */
+        r = base;
+        for (int e = p; e > 1; e >>= 1) r = PL_ANDNOT(PL_LT(PL_MUL(r, r), tiny), PL_MUL(r, r));
+    } else if (p >= 0) {
+        r = PL_SET1(1.0f);
+        PL_V b = base;
+        for (int e = p; e > 0; e >>= 1) {
+            if (e & 1) r = PL_MUL(r, b);
+            if (e > 1) { /* the last squaring feeds nothing */
+                b = PL_MUL(b, b);
+                b = PL_ANDNOT(PL_LT(b, tiny), b);
+            }
+        }
+    } else {
+        r = lanes_powf(base, sh->shininess, lanes);
+    }
+    r = PL_ANDNOT(PL_LT(r, tiny), r);
+    return PL_AND(PL_GT(base, PL_ZERO()), r);
+}
+
+/* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
+PL_FN PL_I lanes_unorm8(PL_V c)
+{
+    const PL_V half = PL_SET1(0.5f), v = PL_MUL(c, PL_SET1(255.0f));
+    return PL_ANDI(PL_FTOI(PL_ADD(v, half)), PL_F2I(PL_GE(v, half)));
+}
+
+/* One light's broadcast constants, loaded once per triangle. */
+typedef struct lane_light {
+    v3q pos, to_light, spot_dir, half_inf, ambient, diffuse, specular;
+    PL_V k0, k1, k2, cos_cutoff, cos_inner, inner_range;
+} lane_light;
+
+PL_TARGET static void lane_light_load(lane_light *o, const sr__light *l)
+{
+    o->pos = v3q_set(l->position);
+    o->to_light = v3q_set(l->to_light);
+    o->spot_dir = v3q_set(l->spot_dir);
+    o->half_inf = v3q_set(l->half_inf);
+    o->ambient = v3q_set(l->ambient_term);
+    o->diffuse = v3q_set(l->diffuse_product);
+    o->specular = v3q_set(l->specular_product);
+    o->k0 = PL_SET1(l->k0);
+    o->k1 = PL_SET1(l->k1);
+    o->k2 = PL_SET1(l->k2);
+    o->cos_cutoff = PL_SET1(l->cos_cutoff);
+    o->cos_inner = PL_SET1(l->cos_inner);
+    o->inner_range = PL_SET1(l->cos_inner - l->cos_cutoff);
+}
+
+/* What light l adds at PL_W points (sr__shade_impl's loop body with
+ * sr__light_sample and sr__gl_terms). mask: the lanes that passed the
+ * depth test, for the counters and the libm lanes. */
+PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, const lane_light *ll, v3q N, v3q P, v3q V, int mask,
+                      unsigned npass, sr__counters *c)
+{
+    const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), minus0 = PL_SET1(-0.0f);
+    v3q L;
+    PL_V att = one, spot = one, lit = PL_I2F(PL_SET1I(-1));
+    if (l->kind == SR_LIGHT_DIRECTIONAL) {
+        L = ll->to_light;
+    } else {
+        const v3q vp = v3q_sub(ll->pos, P);
+        const PL_V d = PL_SQRT(v3q_dot(vp, vp));
+        L = v3q_and(v3q_scale(vp, PL_DIV(one, d)), PL_GT(d, PL_SET1(1e-6f)));
+        if (l->attenuation) {
+            c->attenuation_evals += npass;
+            const PL_V den = PL_ADD(ll->k0, PL_MUL(d, PL_ADD(ll->k1, PL_MUL(d, ll->k2))));
+            att = v3q_sel1(PL_GT(den, PL_SET1(1e-30f)), PL_DIV(one, den), PL_SET1(1e30f));
+        }
+        if (l->cone) {
+            c->spot_tests += npass;
+            const PL_V sd = PL_MAX(PL_XOR(v3q_dot(L, ll->spot_dir), minus0), zero);
+            lit = PL_GE(sd, ll->cos_cutoff);
+            PL_V f = one;
+            if (l->spot_exponent != 0.0f) f = lanes_powf(sd, l->spot_exponent, mask & PL_MOVEMASK(lit));
+            if (l->smooth_edge) {
+                PL_V t = PL_DIV(PL_SUB(sd, ll->cos_cutoff), ll->inner_range);
+                t = PL_MIN(PL_MAX(t, zero), one);
+                const PL_V s =
+                    PL_MUL(PL_MUL(t, t), PL_SUB(PL_SET1(3.0f), PL_MUL(PL_SET1(2.0f), t)));
+                f = v3q_sel1(PL_LT(sd, ll->cos_inner), PL_MUL(f, s), f);
+            }
+            spot = PL_AND(lit, f);
+        }
+    }
+    const PL_V k = PL_MUL(att, spot);
+    v3q sum = v3q_scale(ll->ambient, k); /* a_m a_l att spot, + the model terms below */
+    if (l->eval) {
+        const unsigned nlit = l->cone ? PL_COUNT(mask & PL_MOVEMASK(lit)) : npass;
+        c->light_evals[l->kind] += nlit;
+        if (l->specular_on) c->specular_evals += nlit;
+        const PL_V ndl = v3q_dot(N, L);
+        const PL_V front = PL_AND(lit, PL_GT(ndl, zero));
+        const v3q dif = v3q_scale(v3q_and(v3q_scale(ll->diffuse, ndl), front), k);
+        v3q spe = {zero, zero, zero};
+        if (l->specular_on) {
+            v3q h;
+            PL_V hok = front;
+            if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
+                h = ll->half_inf;
+            } else {
+                /* where 1/sqrt fails the scalar code returns no specular:
+                 * those lanes are masked below, h itself needs no select */
+                h = v3q_add(L, V);
+                const PL_V dh = v3q_dot(h, h);
+                hok = PL_AND(hok, PL_AND(PL_GT(dh, PL_SET1(1e-30f)),
+                                                 PL_LT(dh, PL_SET1(1e30f))));
+                h = v3q_scale(h, PL_DIV(one, PL_SQRT(dh)));
+            }
+            const PL_V sp = lanes_pow_spec(v3q_dot(N, h), sh, mask & PL_MOVEMASK(hok));
+            spe = v3q_and(v3q_scale(ll->specular, sp), hok);
+        }
+        sum = v3q_add(sum, v3q_add(dif, v3q_scale(spe, k)));
+    } else {
+        /* amb + (0 k + 0 k): the zeros add nothing but may flip a -0 */
+        const v3q z = {zero, zero, zero};
+        sum = v3q_add(sum, v3q_add(v3q_scale(z, k), v3q_scale(z, k)));
+    }
+    return sum;
+}
+
+/* A triangle's constants for the Phong lanes, broadcast once. */
+typedef struct phong_tri {
+    v3q n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
+    v3q face, base;
+    PL_V ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
+    bool has_p, renorm;
+    lane_light cache[LANE_LIGHTS];
+} phong_tri;
+
+/* Shades the queued pixels (xs[i], ys[i]) for the lanes of `lanes` and
+ * writes them: the varyings of raster_impl, shade_pixel's normal, the
+ * lights, the output of sr__write_pixel. Every value is a function of the
+ * pixel alone, so gathering pixels of different rows into one batch
+ * changes no bit. */
+PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const int *xs, const int *ys, int lanes,
+                            sr__counters *c, const unsigned F)
+{
+    const sr__shader *sh = rs->shader;
+    sr_framebuffer *fb = rs->fb;
+    const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), half = PL_SET1(0.5f);
+    const unsigned npass = PL_COUNT(lanes);
+    /* dx and dy exactly as the scalar loop forms them, then the planes */
+    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(PL_LOADUI(xs)), half), pt->ox);
+    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(PL_LOADUI(ys)), half), pt->oy);
+    PL_V b1 = PL_ADD(PL_ADD(pt->m10, PL_MUL(pt->m1y, dy)), PL_MUL(pt->m1x, dx));
+    PL_V b2 = PL_ADD(PL_ADD(pt->m20, PL_MUL(pt->m2y, dy)), PL_MUL(pt->m2x, dx));
+    if (F & RF_PERSPECTIVE) {
+        const PL_V q = PL_ADD(PL_ADD(pt->q0, PL_MUL(pt->qy, dy)), PL_MUL(pt->qx, dx));
+        const PL_V r = PL_DIV(one, q);
+        b1 = PL_MUL(b1, r);
+        b2 = PL_MUL(b2, r);
+    }
+    v3q N = v3q_add(v3q_add(pt->n0, v3q_scale(pt->n1, b1)), v3q_scale(pt->n2, b2));
+    const v3q P = pt->has_p ? v3q_add(v3q_add(pt->p0, v3q_scale(pt->p1, b1)), v3q_scale(pt->p2, b2))
+                            : (v3q){zero, zero, zero};
+    PL_V ok;
+    if (pt->renorm) {
+        N = v3q_normalize(N, pt->face, &ok);
+    } else {
+        const PL_V d = v3q_dot(N, N);
+        ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
+        N = v3q_sel(ok, N, pt->face);
+    }
+    const v3q view_inf = {zero, zero, one};
+    v3q V = view_inf;
+    if (sh->local_viewer) {
+        const PL_V minus0 = PL_SET1(-0.0f);
+        const v3q E = {PL_XOR(P.x, minus0), PL_XOR(P.y, minus0), PL_XOR(P.z, minus0)};
+        V = v3q_normalize(E, view_inf, &ok);
+    }
+    v3q col = pt->base;
+    for (int i = 0; i < sh->light_count; i++) {
+        lane_light tmp;
+        const lane_light *ll = pt->cache + i;
+        if (i >= LANE_LIGHTS) {
+            lane_light_load(&tmp, &sh->lights[i]);
+            ll = &tmp;
+        }
+        col = v3q_add(col, lanes_light(sh, &sh->lights[i], ll, N, P, V, lanes, npass, c));
+    }
+    /* sr__sat (NaN -> 0), then sr__unorm8 */
+    const PL_V sat[3] = {PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),
+                           PL_MIN(PL_MAX(col.z, zero), one)};
+    const PL_I px = PL_ORI(PL_ORI(lanes_unorm8(sat[0]), PL_SLLI(lanes_unorm8(sat[1]), 8)),
+                                    PL_ORI(PL_SLLI(lanes_unorm8(sat[2]), 16), PL_SET1I((int)0xff000000u)));
+    uint32_t out[PL_W];
+    PL_STOREUI(out, px);
+    const size_t width = (size_t)fb->width;
+    size_t at[PL_W];
+    for (int i = 0; i < PL_W; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
+    for (int i = 0; i < PL_W; i++)
+        if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    if (fb->color) {
+        float f[3][PL_W];
+        for (int k = 0; k < 3; k++) PL_STOREU(f[k], sat[k]);
+        for (int i = 0; i < PL_W; i++)
+            if (lanes >> i & 1)
+                for (int k = 0; k < 3; k++) fb->color[at[i] * 3 + (size_t)k] = f[k][i];
+    }
+}
+
+/* The Phong GL variant's rows: rows_simd's traversal and depth test, PL_W
+ * pixels at a time; the pixels that pass go to a queue and are shaded PL_W
+ * at a time whatever row they come from, so the lanes stay full on the
+ * short rows of small triangles. Returns the fragments that passed (all
+ * shaded). */
+PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, int y1,
+                                    uint64_t *tested_out, sr__counters *c, const unsigned F)
+{
+    sr_framebuffer *fb = rs->fb;
+    const sr__shader *sh = rs->shader;
+    const sr_plan *pl = rs->plan;
+    const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
+    const bool dwrite = rs->depth_write;
+    phong_tri pt;
+    pt.has_p = pl->off_position >= 0;
+    pt.renorm = rs->renormalize;
+    for (int i = 0; i < sh->light_count && i < LANE_LIGHTS; i++) lane_light_load(&pt.cache[i], &sh->lights[i]);
+    const int on = pl->off_normal, op = pt.has_p ? pl->off_position : 0;
+    pt.n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
+    pt.n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
+    pt.n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
+    pt.p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
+    pt.p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
+    pt.p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
+    pt.face = v3q_set(tri->face_normal);
+    pt.base = v3q_set(sh->base);
+    pt.ox = PL_SET1(tri->ox), pt.oy = PL_SET1(tri->oy);
+    pt.m10 = PL_SET1(tri->m10), pt.m1x = PL_SET1(tri->m1x), pt.m1y = PL_SET1(tri->m1y);
+    pt.m20 = PL_SET1(tri->m20), pt.m2x = PL_SET1(tri->m2x), pt.m2y = PL_SET1(tri->m2y);
+    pt.q0 = PL_SET1(tri->q0), pt.qx = PL_SET1(tri->qx), pt.qy = PL_SET1(tri->qy);
+    const PL_V half = PL_SET1(0.5f), ox = pt.ox, zx = PL_SET1(tri->zx);
+    const PL_I iota = PL_IOTA;
+    const size_t width = (size_t)fb->width;
+    int qx[2 * PL_W] = {0}, qy[2 * PL_W] = {0}, qn = 0; /* the queue: at most (PL_W - 1) + PL_W */
+    uint64_t passed = 0, tested = 0;
+    for (int y = y0; y <= y1; y++) {
+        int xa = x0, xb = x1;
+        if (!row_span(tri, y, &xa, &xb)) continue;
+        tested += (uint64_t)(xb - xa + 1);
+        const float dy = ((float)y + 0.5f) - tri->oy;
+        const PL_V zr = PL_SET1(tri->z0 + tri->zy * dy);
+        float *restrict depth = fb->depth + (size_t)y * width;
+        const PL_I end = PL_SET1I(xb + 1);
+        for (int x = xa; x <= xb; x += PL_W) {
+            const PL_I xi = PL_ADDI(PL_SET1I(x), iota);
+            const PL_V inside = PL_I2F(PL_LTI(xi, end));
+            const int n = xb - x + 1 < PL_W ? xb - x + 1 : PL_W;
+            float tmpd[PL_W] = {0};
+            if (n < PL_W) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
+            const PL_V stored = n == PL_W ? PL_LOADU(depth + x) : PL_LOADU(tmpd);
+            const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), ox);
+            const PL_V z = PL_ADD(zr, PL_MUL(zx, dx));
+            PL_V pass = inside;
+            if (!always) {
+                PL_V t = PL_GT(z, stored);
+                if (lequal) t = PL_OR(t, PL_EQ(z, stored));
+                pass = PL_AND(pass, t);
+            }
+            const int mask = PL_MOVEMASK(pass);
+            if (!mask) continue;
+            passed += PL_COUNT(mask);
+            if (dwrite) {
+                const PL_V nd = v3q_sel1(pass, z, stored);
+                if (n == PL_W) {
+                    PL_STOREU(depth + x, nd);
+                } else {
+                    PL_STOREU(tmpd, nd);
+                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
+                }
+            }
+            /* append the passing lanes (all of them: one store each) */
+            if (mask == PL_ALL) {
+                PL_STOREUI(qx + qn, xi);
+                PL_STOREUI(qy + qn, PL_SET1I(y));
+                qn += PL_W;
+            } else {
+                for (int i = 0; i < PL_W; i++) {
+                    qx[qn] = x + i, qy[qn] = y;
+                    qn += mask >> i & 1;
+                }
+            }
+            if (qn >= PL_W) {
+                phong_batch(rs, &pt, qx, qy, PL_ALL, c, F);
+                qn -= PL_W;
+                PL_STOREUI(qx, PL_LOADUI(qx + PL_W));
+                PL_STOREUI(qy, PL_LOADUI(qy + PL_W));
+            }
+        }
+    }
+    if (qn > 0) phong_batch(rs, &pt, qx, qy, (1 << qn) - 1, c, F);
+    *tested_out += tested;
+    return passed;
+}
+
+#undef v3q
+#undef v3q_set
+#undef v3q_add
+#undef v3q_sub
+#undef v3q_scale
+#undef v3q_and
+#undef v3q_dot
+#undef v3q_sel1
+#undef v3q_sel
+#undef v3q_normalize
+#undef lanes_powf
+#undef lanes_pow_spec
+#undef lanes_unorm8
+#undef lane_light
+#undef lane_light_load
+#undef lanes_light
+#undef phong_tri
+#undef phong_batch
+#undef rows_phong_simd
+#undef PL_ALL
