@@ -1,7 +1,6 @@
 /* test_raster_phong.c: the fast Phong variant (the built-in GL terms inlined,
- * 8 pixels at a time with AVX2 where the CPU has it, else 4 with SSE2 (a
- * -DSR_NO_AVX build tests those on an AVX2 machine); the scalar rows in a
- * -DSR_NO_SIMD build)
+ * 8 pixels at a time with AVX2, 4 with SSE2, or the scalar rows: every
+ * SIMD level the machine has is drawn, through sr_context_desc.simd)
  * gives byte for byte what the general path (force_general: the plain
  * scalar sr__shade) gives, over a matrix of scenes: point, directional and
  * spot lights (hard and smooth cones, with and without a spot exponent),
@@ -11,7 +10,8 @@
  * off, each depth function. Framebuffers with and without the float target
  * are drawn: the float target compares the colours bit for bit before the
  * 8-bit rounding, which would hide a one-ulp difference. The counters of
- * the fast path are checked against derived counts in test_effects. */
+ * every level must equal the scalar level's (test_effects checks those
+ * against derived counts). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,11 +22,13 @@ enum { W = 101, H = 77, NR = 60 };
 
 typedef struct fixture {
     sr_context *ctx;
+    sr_context *level[SR_SIMD_AVX2 + 1]; /* per SIMD level; NULL: the CPU lacks it */
+    sr_framebuffer *lfb[SR_SIMD_AVX2 + 1][2]; /* its framebuffers: rgba8 only, float colour */
     sr_mesh *sphere;
     sr_mesh rnd;
     sr_vec3 pos[NR], nrm[NR];
     uint32_t idx[NR];
-    sr_framebuffer *fb[4]; /* specialised, general; rgba8 only, with float colour */
+    sr_framebuffer *fb[4]; /* [1], [3]: the general path, rgba8 only and float colour */
 } fixture;
 
 /* The light sets of the matrix. */
@@ -84,6 +86,18 @@ static int setup(void **state)
     fixture *f = calloc(1, sizeof *f);
     if (!f) return -1;
     f->ctx = ts_context();
+    for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX2; lv++) {
+        if (sr_context_create(&(sr_context_desc){.threads = 1, .simd = (sr_simd)lv}, &f->level[lv]) != SR_OK) return -1;
+        if ((int)sr_context_simd(f->level[lv]) != lv) {
+            sr_context_destroy(f->level[lv]);
+            f->level[lv] = NULL;
+            continue;
+        }
+        for (int i = 0; i < 2; i++)
+            if (sr_framebuffer_create(f->level[lv], &(sr_framebuffer_desc){.width = W, .height = H, .float_color = i},
+                                      &f->lfb[lv][i]) != SR_OK)
+                return -1;
+    }
     if (sr_mesh_uv_sphere(f->ctx, 1.0f, 14, 22, &f->sphere) != SR_OK) return -1;
     /* random triangles in front of the sphere, crossing each other; the
      * last one has zero normals (the face-normal fallback) and one pair
@@ -115,6 +129,11 @@ static int teardown(void **state)
 {
     fixture *f = *state;
     for (int i = 0; i < 4; i++) sr_framebuffer_destroy(f->fb[i]);
+    for (int lv = 0; lv <= SR_SIMD_AVX2; lv++) {
+        sr_framebuffer_destroy(f->lfb[lv][0]);
+        sr_framebuffer_destroy(f->lfb[lv][1]);
+        sr_context_destroy(f->level[lv]);
+    }
     sr_mesh_destroy(f->sphere);
     sr_context_destroy(f->ctx);
     free(f);
@@ -130,7 +149,7 @@ typedef struct config {
 
 /* Draws the sphere, then the random triangles twice (the second time in
  * another material: equal depths, so LESS and LEQUAL differ). */
-static void render(fixture *f, const config *c, bool general, sr_framebuffer *fb, sr_stats *total)
+static void render(fixture *f, sr_context *ctx, const config *c, bool general, sr_framebuffer *fb, sr_stats *total)
 {
     sr_light lights[6];
     int n = lights_for(c->lights, lights);
@@ -161,7 +180,7 @@ static void render(fixture *f, const config *c, bool general, sr_framebuffer *fb
             d.material = pass == 1 ? &m1 : &m2;
         }
         sr_stats st;
-        assert_int_equal(sr_draw(f->ctx, fb, &scene, &d, &st), SR_OK);
+        assert_int_equal(sr_draw(ctx, fb, &scene, &d, &st), SR_OK);
         assert_int_equal(st.variant, general ? SR_VARIANT_GENERAL : SR_VARIANT_PHONG);
         total->fragments_passed += st.fragments_passed;
         total->fragments_shaded += st.fragments_shaded;
@@ -185,31 +204,44 @@ static void describe(const config *c, char *buf, size_t n)
              c->local_viewer, c->no_renormalize, (int)c->depth, (int)c->interp);
 }
 
+static bool same_counts(const sr_stats *a, const sr_stats *b)
+{
+    return a->fragments_shaded == b->fragments_shaded && a->pixels_lit == b->pixels_lit &&
+           a->specular_evals == b->specular_evals && a->attenuation_evals == b->attenuation_evals &&
+           a->spot_tests == b->spot_tests && memcmp(a->light_evals, b->light_evals, sizeof a->light_evals) == 0;
+}
+
+/* General path once; the specialised path at every SIMD level, into both
+ * framebuffer kinds. */
 static int check(fixture *f, const config *c)
 {
-    sr_stats st[4];
-    for (int i = 0; i < 4; i++) render(f, c, i == 1 || i == 3, f->fb[i], &st[i]);
+    sr_stats gen[2], ref, st[2];
+    render(f, f->ctx, c, true, f->fb[1], &gen[0]);
+    render(f, f->ctx, c, true, f->fb[3], &gen[1]);
     int bad = 0;
     char name[160];
     describe(c, name, sizeof name);
-    /* each framebuffer kind against the general path, and the two
-     * specialised draws against each other */
-    if (!same(f->fb[0], f->fb[1])) bad |= 1;
-    if (!same(f->fb[2], f->fb[3])) bad |= 2;
-    if (!same(f->fb[0], f->fb[2])) bad |= 4;
-    for (int i = 0; i < W * H * 3 && !(bad & 8); i++)
-        if (memcmp(&f->fb[2]->color[i], &f->fb[3]->color[i], sizeof(float)) != 0) bad |= 8;
-    const sr_stats *a = &st[0], *s = &st[2];
-    if (a->fragments_shaded != st[1].fragments_shaded || a->fragments_shaded != s->fragments_shaded) bad |= 16;
-    if (a->pixels_lit != s->pixels_lit || a->specular_evals != s->specular_evals ||
-        a->attenuation_evals != s->attenuation_evals || a->spot_tests != s->spot_tests ||
-        memcmp(a->light_evals, s->light_evals, sizeof a->light_evals) != 0)
-        bad |= 32;
-    if (a->fragments_shaded < 2000) bad |= 64;
-    if (bad) {
-        print_message("mismatch %#x: %s\n", (unsigned)bad, name);
-        ts_dump(f->fb[0], "raster_phong_specialised");
-        ts_dump(f->fb[1], "raster_phong_general");
+    for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX2; lv++) {
+        if (!f->level[lv]) continue;
+        sr_framebuffer *a = f->lfb[lv][0], *af = f->lfb[lv][1];
+        render(f, f->level[lv], c, false, a, &st[0]);
+        render(f, f->level[lv], c, false, af, &st[1]);
+        int b = 0;
+        if (!same(a, f->fb[1])) b |= 1;
+        if (!same(af, f->fb[3])) b |= 2;
+        if (!same(a, af)) b |= 4;
+        for (int i = 0; i < W * H * 3 && !(b & 8); i++)
+            if (memcmp(&af->color[i], &f->fb[3]->color[i], sizeof(float)) != 0) b |= 8;
+        if (st[0].fragments_shaded != gen[0].fragments_shaded) b |= 16;
+        if (lv == SR_SIMD_NONE) ref = st[0];
+        if (!same_counts(&st[0], &ref) || !same_counts(&st[1], &ref)) b |= 32;
+        if (st[0].fragments_shaded < 2000) b |= 64;
+        if (b) {
+            print_message("mismatch %#x at SIMD level %d: %s\n", (unsigned)b, lv, name);
+            ts_dump(a, "raster_phong_specialised");
+            ts_dump(f->fb[1], "raster_phong_general");
+        }
+        bad |= b;
     }
     return bad != 0;
 }
@@ -248,15 +280,15 @@ static void test_scenes_have_highlights(void **state)
     fixture *f = *state;
     config c = {.lights = L_SPOT_SMOOTH};
     sr_stats st;
-    render(f, &c, false, f->fb[0], &st);
+    render(f, f->ctx, &c, false, f->fb[0], &st);
     assert_true(st.light_evals[SR_LIGHT_SPOT] > 100);
     assert_true(st.light_evals[SR_LIGHT_SPOT] < st.pixels_lit);
     assert_true(st.specular_evals > 100);
     /* the highlight: specular on and off differ on many pixels */
     c = (config){.lights = L_POINT_ATT};
-    render(f, &c, false, f->fb[0], &st);
+    render(f, f->ctx, &c, false, f->fb[0], &st);
     c.spec = 2;
-    render(f, &c, false, f->fb[1], &st);
+    render(f, f->ctx, &c, false, f->fb[1], &st);
     int differ = 0;
     for (int i = 0; i < W * H; i++) differ += memcmp(f->fb[0]->rgba8 + 4 * i, f->fb[1]->rgba8 + 4 * i, 4) != 0;
     assert_true(differ > 200);
