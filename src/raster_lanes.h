@@ -275,8 +275,12 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
     const size_t width = (size_t)fb->width;
     size_t at[PL_W];
     for (int i = 0; i < PL_W; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
-    for (int i = 0; i < PL_W; i++)
-        if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    if (lanes == PL_ALL) {
+        for (int i = 0; i < PL_W; i++) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    } else {
+        for (int i = 0; i < PL_W; i++)
+            if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    }
     if (fb->color) {
         float f[3][PL_W];
         for (int k = 0; k < 3; k++) PL_STOREU(f[k], sat[k]);
@@ -356,16 +360,19 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
                     memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
                 }
             }
-            /* append the passing lanes (all of them: one store each) */
+            /* append the passing lanes: every slot this group can fill
+             * gets y in one store, x lane by lane (or in one store) */
+            PL_STOREUI(qy + qn, PL_SET1I(y));
             if (mask == PL_ALL) {
                 PL_STOREUI(qx + qn, xi);
-                PL_STOREUI(qy + qn, PL_SET1I(y));
                 qn += PL_W;
             } else {
-                for (int i = 0; i < PL_W; i++) {
-                    qx[qn] = x + i, qy[qn] = y;
-                    qn += mask >> i & 1;
-                }
+#define APPEND(i) qx[qn] = x + (i), qn += mask >> (i) & 1
+                APPEND(0), APPEND(1), APPEND(2), APPEND(3);
+#if PL_W == 8
+                APPEND(4), APPEND(5), APPEND(6), APPEND(7);
+#endif
+#undef APPEND
             }
             if (qn >= PL_W) {
                 phong_batch(rs, &pt, qx, qy, PL_ALL, c, F);
