@@ -16,7 +16,7 @@
  * repeated squaring: faster than powf and the same bits on every libm.
  * Base <= 0 gives 0, including 0^0 (Mesa's convention: no highlight where
  * N.H <= 0, whatever the shininess). Tiny results flush to 0 (no denormals).
- * raster.c's 4-wide Phong repeats these steps lane by lane. */
+ * raster_lanes.h repeats these steps lane by lane. */
 SR__INLINE float sr__pow_spec(float base, float exponent, int pow_int)
 {
     if (!(base > 0.0f)) return 0.0f;
@@ -72,7 +72,7 @@ SR__INLINE bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample 
          * points BEHIND the light (max(cos, 0) = 0 >= 0) and light them with
          * 0^0 = 1 at exponent 0; this way 90 degrees is exactly the closed
          * half-space in front of the light. The clamp then keeps powf's base
-         * non-negative. (The SIMD copy in raster.c does the same.) */
+         * non-negative. (The lane copy in raster_lanes.h does the same.) */
         float sd = -sr_vec3_dot(s->L, l->spot_dir);
         if (!(sd >= l->cos_cutoff)) {
             s->spot = 0.0f;
