@@ -5,6 +5,7 @@
 #   make examples   build the example programs
 #   make demo       render the example gallery into out/
 #   make bench      accuracy, effects and speed benchmarks into out/bench/
+#   make benches    build the benchmarks without running them
 #   make fuzz       run each fuzz target for FUZZ_SECONDS (clang + libFuzzer)
 #   make determinism  same scene at -O0 and -O2, bytes compared
 #   make install    PREFIX=/usr/local DESTDIR= : headers, libraries, softrast.pc, softrast
@@ -63,7 +64,7 @@ STATIC := $(BUILD)/libsoftrast.a
 SHARED := $(BUILD)/libsoftrast.so
 CLI := $(BUILD)/softrast
 
-.PHONY: all lib test examples demo bench install clean deps-stb deps-cmocka fuzz determinism
+.PHONY: all lib test examples demo bench benches install clean deps-stb deps-cmocka fuzz determinism
 .DELETE_ON_ERROR:
 
 all: lib $(if $(CLI_SRC),$(CLI)) examples
@@ -134,6 +135,9 @@ demo: $(EXAMPLE_BIN) $(if $(CLI_SRC),$(CLI))
 	@for e in $(EXAMPLE_BIN); do $$e out || exit 1; done
 	@if [ -x tools/render-scenes.sh ] && [ -x $(CLI) ]; then tools/render-scenes.sh $(CLI) out/scenes; fi
 	@echo "demo: the gallery is in $(CURDIR)/out/"
+
+# Build the benchmarks without running them (CI: they must keep compiling).
+benches: $(BENCH_BIN)
 
 bench: $(BENCH_BIN)
 	@mkdir -p out/bench
