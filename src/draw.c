@@ -403,15 +403,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
 
     add_counters(&total.shade, &vc);
     add_counters(&total.shade, &fc);
-    st.fragments_tested = total.tested;
-    st.fragments_passed = total.passed;
-    st.fragments_shaded = total.shaded;
-    st.pixels_lit = total.pixels_lit;
-    st.varyings_interpolated = total.varyings;
-    for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) st.light_evals[k] = total.shade.light_evals[k];
-    st.specular_evals = total.shade.specular_evals;
-    st.attenuation_evals = total.shade.attenuation_evals;
-    st.spot_tests = total.shade.spot_tests;
+    sr__stats_set_fragments(&st, &total);
     if (stats) *stats = st;
     return SR_OK;
 }

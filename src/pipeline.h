@@ -135,6 +135,20 @@ typedef struct sr__raster_counts {
     sr__counters shade;
 } sr__raster_counts;
 
+/* Copies the fragment and lighting counters of a draw into its stats. */
+static inline void sr__stats_set_fragments(sr_stats *st, const sr__raster_counts *c)
+{
+    st->fragments_tested = c->tested;
+    st->fragments_passed = c->passed;
+    st->fragments_shaded = c->shaded;
+    st->pixels_lit = c->pixels_lit;
+    st->varyings_interpolated = c->varyings;
+    for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) st->light_evals[k] = c->shade.light_evals[k];
+    st->specular_evals = c->shade.specular_evals;
+    st->attenuation_evals = c->shade.attenuation_evals;
+    st->spot_tests = c->shade.spot_tests;
+}
+
 /* light.c */
 void sr__light_prepare(const sr_light *in, const sr_mat4 *view, const sr_material *m,
                        bool model_has_specular, bool model_has_diffuse, bool local_viewer, sr__light *out);

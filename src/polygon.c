@@ -466,15 +466,8 @@ sr_result sr_draw_polygons(sr_context *ctx, sr_framebuffer *fb, const sr_scene *
     sr__free(ctx, f);
     sr__free(ctx, seq);
 
-    st.fragments_tested = p.tested;
-    st.fragments_passed = p.passed;
-    st.fragments_shaded = p.passed;
-    st.pixels_lit = p.pixels_lit;
-    st.varyings_interpolated = p.varyings;
-    for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) st.light_evals[k] = p.sc.light_evals[k];
-    st.specular_evals = p.sc.specular_evals;
-    st.attenuation_evals = p.sc.attenuation_evals;
-    st.spot_tests = p.sc.spot_tests;
+    sr__raster_counts rc = {p.tested, p.passed, p.passed, p.pixels_lit, p.varyings, p.sc};
+    sr__stats_set_fragments(&st, &rc);
     if (stats) *stats = st;
     return SR_OK;
 }
