@@ -42,17 +42,21 @@ typedef struct tile_job {
     const uint32_t *bin_start;  /* tile t's triangles: bins[bin_start[t] .. bin_start[t+1]) */
     const uint32_t *bins;
     sr__raster_counts *counts;  /* one per tile */
-    int tiles_x;
+    int tiles_x, tile;          /* tiles per row, tile side in pixels */
+    bool clear;                 /* clear each tile first (sr_draw_desc.clear) */
+    sr_vec3 clear_color;
 } tile_job;
 
 static void run_tile(void *arg, int t)
 {
     tile_job *j = arg;
     int tx = t % j->tiles_x, ty = t / j->tiles_x;
-    int x0 = tx * SR__TILE_SIZE, y0 = ty * SR__TILE_SIZE;
-    int x1 = x0 + SR__TILE_SIZE - 1, y1 = y0 + SR__TILE_SIZE - 1;
+    int x0 = tx * j->tile, y0 = ty * j->tile;
+    int x1 = x0 + j->tile - 1, y1 = y0 + j->tile - 1;
     if (x1 > j->rs->fb->width - 1) x1 = j->rs->fb->width - 1;
     if (y1 > j->rs->fb->height - 1) y1 = j->rs->fb->height - 1;
+    /* the lines written here stay in cache for the triangles below */
+    if (j->clear) sr__framebuffer_clear_rect(j->rs->fb, j->clear_color, x0, y0, x1, y1);
     sr__raster_counts c;
     memset(&c, 0, sizeof c);
     for (uint32_t i = j->bin_start[t]; i < j->bin_start[t + 1]; i++)
@@ -352,8 +356,9 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     rs.nvar = nvar;
     sr__raster_counts total;
     memset(&total, 0, sizeof total);
-    int tiles_x = (fb->width + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
-    int tiles_y = (fb->height + SR__TILE_SIZE - 1) / SR__TILE_SIZE;
+    const int tile = SR__TILE_SIZE;
+    int tiles_x = (fb->width + tile - 1) / tile;
+    int tiles_y = (fb->height + tile - 1) / tile;
     int ntiles = tiles_x * tiles_y;
     rs.simd = ctx->simd;
     rs.probe = s->draw.probe;
@@ -361,11 +366,16 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     rs.verts = verts;
     rs.mesh = mesh;
     rs.normal_matrix = s->normal_matrix;
+    const bool clear = s->draw.clear;
     if (rs.probe) {
         /* one pixel, the same arithmetic: see sr_probe in render.h */
-        if (rs.probe->x >= 0 && rs.probe->y >= 0 && rs.probe->x < fb->width && rs.probe->y < fb->height)
+        if (rs.probe->x >= 0 && rs.probe->y >= 0 && rs.probe->x < fb->width && rs.probe->y < fb->height) {
+            if (clear) sr__framebuffer_clear_rect(fb, s->draw.clear_color, rs.probe->x, rs.probe->y, rs.probe->x,
+                                                  rs.probe->y);
             FOR_EACH_TRI(gchunks, ntc, i) sr__raster_probe(&rs, &tris[i], &total);
-    } else if (ctx->threads <= 1 || ntiles <= 1 || ntris == 0) {
+        }
+    } else if (ntiles <= 1 || ntris == 0 || (ctx->threads <= 1 && !clear)) {
+        if (clear) sr_framebuffer_clear(fb, s->draw.clear_color);
         FOR_EACH_TRI(gchunks, ntc, i) sr__raster_triangle(&rs, &tris[i], 0, 0, fb->width - 1, fb->height - 1, &total);
     } else {
         /* bin: count per tile, prefix sums, fill in submission order */
@@ -377,8 +387,8 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         uint64_t refs = 0;
         FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
-            for (int ty = t->y0 / SR__TILE_SIZE; ty <= t->y1 / SR__TILE_SIZE; ty++)
-                for (int tx = t->x0 / SR__TILE_SIZE; tx <= t->x1 / SR__TILE_SIZE; tx++) {
+            for (int ty = t->y0 / tile; ty <= t->y1 / tile; ty++)
+                for (int tx = t->x0 / tile; tx <= t->x1 / tile; tx++) {
                     start[ty * tiles_x + tx + 1]++;
                     refs++;
                 }
@@ -392,12 +402,15 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         if (tri_total > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many triangles");
         FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
-            for (int ty = t->y0 / SR__TILE_SIZE; ty <= t->y1 / SR__TILE_SIZE; ty++)
-                for (int tx = t->x0 / SR__TILE_SIZE; tx <= t->x1 / SR__TILE_SIZE; tx++)
+            for (int ty = t->y0 / tile; ty <= t->y1 / tile; ty++)
+                for (int tx = t->x0 / tile; tx <= t->x1 / tile; tx++)
                     bins[fill[ty * tiles_x + tx]++] = (uint32_t)i;
         }
-        tile_job job = {&rs, tris, start, bins, tile_counts, tiles_x};
-        sr__parallel_for(ctx, ntiles, run_tile, &job);
+        tile_job job = {&rs, tris, start, bins, tile_counts, tiles_x, tile, clear, s->draw.clear_color};
+        if (ctx->threads <= 1)
+            for (int t = 0; t < ntiles; t++) run_tile(&job, t);
+        else
+            sr__parallel_for(ctx, ntiles, run_tile, &job);
         for (int t = 0; t < ntiles; t++) add_raster_counts(&total, &tile_counts[t]);
     }
 

@@ -49,27 +49,40 @@ void sr_framebuffer_destroy(sr_framebuffer *fb)
     sr__free(ctx, fb);
 }
 
+/* Clears the rectangle [x0, x1] x [y0, y1] (inclusive, inside fb) to what
+ * sr_framebuffer_clear gives: sr_draw's `clear` calls it per tile, right
+ * before the tile is drawn, so the lines it writes are still in cache when
+ * the triangles read them. Full-width rectangles are one contiguous run. */
+void sr__framebuffer_clear_rect(sr_framebuffer *fb, sr_vec3 color, int x0, int y0, int x1, int y1)
+{
+    float r = sr__sat(color.x), g = sr__sat(color.y), b = sr__sat(color.z);
+    const uint8_t px[4] = {sr__unorm8(r), sr__unorm8(g), sr__unorm8(b), 255};
+    const size_t width = (size_t)fb->width, run = (size_t)(x1 - x0 + 1);
+    /* the first row by hand, the others copied from it (memcpy is the
+     * library's fastest store loop) */
+    const size_t first = (size_t)y0 * width + (size_t)x0;
+    uint8_t *row8 = fb->rgba8 + first * 4;
+    for (size_t i = 0; i < run; i++) memcpy(row8 + 4 * i, px, 4);
+    float *rowf = fb->color ? fb->color + first * 3 : NULL;
+    if (rowf)
+        for (size_t i = 0; i < run; i++) {
+            rowf[3 * i] = r;
+            rowf[3 * i + 1] = g;
+            rowf[3 * i + 2] = b;
+        }
+    for (int y = y0; y <= y1; y++) {
+        const size_t at = (size_t)y * width + (size_t)x0;
+        if (y > y0) {
+            memcpy(fb->rgba8 + at * 4, row8, run * 4);
+            if (rowf) memcpy(fb->color + at * 3, rowf, run * 3 * sizeof(float));
+        }
+        /* 0.0f is all-zero bits: the far plane of reversed depth */
+        memset(fb->depth + at, 0, run * sizeof(float));
+    }
+}
+
 void sr_framebuffer_clear(sr_framebuffer *fb, sr_vec3 color)
 {
     if (!fb) return;
-    float r = sr__sat(color.x), g = sr__sat(color.y), b = sr__sat(color.z);
-    size_t n = (size_t)fb->width * (size_t)fb->height;
-    uint8_t px[4] = {sr__unorm8(r), sr__unorm8(g), sr__unorm8(b), 255};
-    /* one row by hand, the rest by memcpy (the library's fastest copy);
-     * a white clear is a plain memset */
-    size_t row = (size_t)fb->width * 4;
-    if (px[0] == px[1] && px[1] == px[2] && px[2] == 255) {
-        memset(fb->rgba8, 255, n * 4);
-    } else {
-        for (size_t i = 0; i < (size_t)fb->width; i++) memcpy(fb->rgba8 + 4 * i, px, 4);
-        for (int y = 1; y < fb->height; y++) memcpy(fb->rgba8 + (size_t)y * row, fb->rgba8, row);
-    }
-    /* 0.0f is all-zero bits: the far plane of reversed depth */
-    memset(fb->depth, 0, n * sizeof(float));
-    if (fb->color)
-        for (size_t i = 0; i < n; i++) {
-            fb->color[3 * i] = r;
-            fb->color[3 * i + 1] = g;
-            fb->color[3 * i + 2] = b;
-        }
+    sr__framebuffer_clear_rect(fb, color, 0, 0, fb->width - 1, fb->height - 1);
 }

@@ -43,6 +43,9 @@ void sr__free(sr_context *ctx, void *ptr);
 /* Working memory of at least size bytes in slot (kept between draws so a
  * frame loop does not allocate); NULL on failure. */
 void *sr__scratch(sr_context *ctx, int slot, size_t size);
+/* framebuffer.c: sr_framebuffer_clear's values on [x0,x1] x [y0,y1]
+ * (inclusive, inside the framebuffer). */
+void sr__framebuffer_clear_rect(sr_framebuffer *fb, sr_vec3 color, int x0, int y0, int x1, int y1);
 /* a * b into *out; false on overflow. */
 static inline int sr__mul_size(size_t a, size_t b, size_t *out)
 {

@@ -164,224 +164,6 @@ static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
 }
 
 #ifdef SR__SIMD
-/* The constant and colour variants, four pixels at a time with SSE2, all
- * rows of the triangle in one call so the broadcasts happen once. Every lane
- * computes exactly the scalar loop's expressions in the same order (SSE
- * arithmetic is the same IEEE single precision; max/min with the constant as
- * second operand map NaN to it just like `x > lo ? x : lo`), so the bytes
- * are those of the scalar path: test_raster compares the two, image for
- * image. Returns the number of fragments that passed the depth test. */
-SR__INLINE uint64_t rows_simd(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0, int x1, int y1, bool always,
-                              bool lequal, bool dwrite, uint64_t *tested_out, const unsigned F)
-{
-    const __m128 half = _mm_set1_ps(0.5f), ox = _mm_set1_ps(tri->ox), zx = _mm_set1_ps(tri->zx);
-    const __m128 qx = _mm_set1_ps(tri->qx), m1x = _mm_set1_ps(tri->m1x), m2x = _mm_set1_ps(tri->m2x);
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), s255 = _mm_set1_ps(255.0f);
-    __m128 v0[3], d1[3], d2[3], flat[3];
-    for (int k = 0; k < 3; k++) {
-        v0[k] = _mm_set1_ps(tri->v0[k]);
-        d1[k] = _mm_set1_ps(tri->d1[k]);
-        d2[k] = _mm_set1_ps(tri->d2[k]);
-    }
-    flat[0] = _mm_set1_ps(tri->flat_color.x);
-    flat[1] = _mm_set1_ps(tri->flat_color.y);
-    flat[2] = _mm_set1_ps(tri->flat_color.z);
-    const __m128i alpha = _mm_set1_epi32((int)0xff000000u), iota = _mm_set_epi32(3, 2, 1, 0);
-    const size_t width = (size_t)fb->width;
-    const int width_i = fb->width;
-    uint64_t passed = 0, tested = 0;
-    for (int y = y0; y <= y1; y++) {
-        int xa = x0, xb = x1;
-        if (!row_span(tri, y, &xa, &xb)) continue;
-        tested += (uint64_t)(xb - xa + 1);
-        const float dy = ((float)y + 0.5f) - tri->oy;
-        const __m128 zr = _mm_set1_ps(tri->z0 + tri->zy * dy), qr = _mm_set1_ps(tri->q0 + tri->qy * dy);
-        const __m128 m1r = _mm_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm_set1_ps(tri->m20 + tri->m2y * dy);
-        float *restrict depth = fb->depth + (size_t)y * width;
-        uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
-        const __m128i end = _mm_set1_epi32(xb + 1), begin = _mm_set1_epi32(xa - 1);
-        /* Groups of 4 aligned to multiples of 4 pixels: lanes outside the
-         * span are masked (their old values are written back). An aligned
-         * group never leaves its 64-pixel tile, so no other thread touches
-         * those lanes; only at the framebuffer's right edge may a group
-         * stick out of the row, and there it is copied lane by lane. */
-        for (int x = xa & ~3; x <= xb; x += 4) {
-            const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), iota);
-            const __m128 inside =
-                _mm_castsi128_ps(_mm_and_si128(_mm_cmplt_epi32(xi, end), _mm_cmpgt_epi32(xi, begin)));
-            const int n = width_i - x < 4 ? width_i - x : 4;
-            float tmpd[4] = {0, 0, 0, 0};
-            if (n < 4) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
-            const __m128 stored = n == 4 ? _mm_loadu_ps(depth + x) : _mm_loadu_ps(tmpd);
-            const __m128 dx = _mm_sub_ps(_mm_add_ps(_mm_cvtepi32_ps(xi), half), ox);
-            /* clamped to [0, 1] as in the scalar loop (NaN -> 0: maxps
-             * returns its second operand) */
-            const __m128 z =
-                _mm_min_ps(_mm_max_ps(_mm_add_ps(zr, _mm_mul_ps(zx, dx)), _mm_setzero_ps()), _mm_set1_ps(1.0f));
-            __m128 pass = inside;
-            if (!always) {
-                __m128 t = _mm_cmpgt_ps(z, stored);
-                if (lequal) t = _mm_or_ps(t, _mm_cmpeq_ps(z, stored));
-                pass = _mm_and_ps(pass, t);
-            }
-            const int mask = _mm_movemask_ps(pass);
-            if (!mask) continue;
-            passed += (uint64_t)((0x4332322132212110u >> (mask * 4)) & 15u); /* popcount of 4 bits */
-            if (dwrite) {
-                const __m128 nd = _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, stored));
-                if (n == 4) {
-                    _mm_storeu_ps(depth + x, nd);
-                } else {
-                    _mm_storeu_ps(tmpd, nd);
-                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
-                }
-            }
-            __m128 c[3];
-            if (F & RF_CONSTANT) {
-                c[0] = flat[0], c[1] = flat[1], c[2] = flat[2];
-            } else {
-                __m128 b1 = _mm_add_ps(m1r, _mm_mul_ps(m1x, dx)), b2 = _mm_add_ps(m2r, _mm_mul_ps(m2x, dx));
-                if (F & RF_PERSPECTIVE) {
-                    const __m128 r = _mm_div_ps(one, _mm_add_ps(qr, _mm_mul_ps(qx, dx)));
-                    b1 = _mm_mul_ps(b1, r);
-                    b2 = _mm_mul_ps(b2, r);
-                }
-                for (int k = 0; k < 3; k++)
-                    c[k] = _mm_add_ps(_mm_add_ps(v0[k], _mm_mul_ps(b1, d1[k])), _mm_mul_ps(b2, d2[k]));
-            }
-            __m128i q[3];
-            for (int k = 0; k < 3; k++) {
-                const __m128 v = _mm_mul_ps(_mm_min_ps(_mm_max_ps(c[k], zero), one), s255);
-                const __m128i t = _mm_cvttps_epi32(_mm_add_ps(v, half));
-                q[k] = _mm_and_si128(t, _mm_castps_si128(_mm_cmpge_ps(v, half)));
-            }
-            const __m128i px =
-                _mm_or_si128(_mm_or_si128(q[0], _mm_slli_epi32(q[1], 8)), _mm_or_si128(_mm_slli_epi32(q[2], 16), alpha));
-            const __m128i pm = _mm_castps_si128(pass);
-            uint8_t *dst = rgba + (size_t)x * 4;
-            uint8_t tmpc[16] = {0};
-            if (n < 4) memcpy(tmpc, dst, (size_t)n * 4);
-            const __m128i old = _mm_loadu_si128((const __m128i *)(const void *)(n == 4 ? dst : tmpc));
-            const __m128i out = _mm_or_si128(_mm_and_si128(pm, px), _mm_andnot_si128(pm, old));
-            if (n == 4) {
-                _mm_storeu_si128((__m128i *)(void *)dst, out);
-            } else {
-                _mm_storeu_si128((__m128i *)(void *)tmpc, out);
-                memcpy(dst, tmpc, (size_t)n * 4);
-            }
-        }
-    }
-    *tested_out += tested;
-    return passed;
-}
-
-#ifdef SR__AVX2
-/* rows_simd with eight lanes (AVX2, chosen at run time when the CPU has it:
- * the build itself stays x86-64 baseline). The same expressions in the same
- * order, no FMA (the target is "avx2" only, and -ffp-contract=off), so the
- * bytes equal the SSE2 and scalar paths (test_raster checks all three).
- * Groups are aligned to 8 pixels: they never leave a 64-pixel tile. */
-__attribute__((target("avx2"))) static uint64_t rows_avx2(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0,
-                                                           int x1, int y1, bool always, bool lequal, bool dwrite,
-                                                           uint64_t *tested_out, unsigned F)
-{
-    const __m256 half = _mm256_set1_ps(0.5f), ox = _mm256_set1_ps(tri->ox), zx = _mm256_set1_ps(tri->zx);
-    const __m256 qx = _mm256_set1_ps(tri->qx), m1x = _mm256_set1_ps(tri->m1x), m2x = _mm256_set1_ps(tri->m2x);
-    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), s255 = _mm256_set1_ps(255.0f);
-    __m256 v0[3], d1[3], d2[3], flat[3];
-    for (int k = 0; k < 3; k++) {
-        v0[k] = _mm256_set1_ps(tri->v0[k]);
-        d1[k] = _mm256_set1_ps(tri->d1[k]);
-        d2[k] = _mm256_set1_ps(tri->d2[k]);
-    }
-    flat[0] = _mm256_set1_ps(tri->flat_color.x);
-    flat[1] = _mm256_set1_ps(tri->flat_color.y);
-    flat[2] = _mm256_set1_ps(tri->flat_color.z);
-    const __m256i alpha = _mm256_set1_epi32((int)0xff000000u), iota = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
-    const size_t width = (size_t)fb->width;
-    const int width_i = fb->width;
-    uint64_t passed = 0, tested = 0;
-    for (int y = y0; y <= y1; y++) {
-        int xa = x0, xb = x1;
-        if (!row_span(tri, y, &xa, &xb)) continue;
-        tested += (uint64_t)(xb - xa + 1);
-        const float dy = ((float)y + 0.5f) - tri->oy;
-        const __m256 zr = _mm256_set1_ps(tri->z0 + tri->zy * dy), qr = _mm256_set1_ps(tri->q0 + tri->qy * dy);
-        const __m256 m1r = _mm256_set1_ps(tri->m10 + tri->m1y * dy), m2r = _mm256_set1_ps(tri->m20 + tri->m2y * dy);
-        float *restrict depth = fb->depth + (size_t)y * width;
-        uint8_t *restrict rgba = fb->rgba8 + (size_t)y * width * 4;
-        const __m256i end = _mm256_set1_epi32(xb + 1), begin = _mm256_set1_epi32(xa - 1);
-        for (int x = xa & ~7; x <= xb; x += 8) {
-            const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), iota);
-            const __m256 inside =
-                _mm256_castsi256_ps(_mm256_and_si256(_mm256_cmpgt_epi32(end, xi), _mm256_cmpgt_epi32(xi, begin)));
-            const int n = width_i - x < 8 ? width_i - x : 8;
-            float tmpd[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-            if (n < 8) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
-            const __m256 stored = n == 8 ? _mm256_loadu_ps(depth + x) : _mm256_loadu_ps(tmpd);
-            const __m256 dx = _mm256_sub_ps(_mm256_add_ps(_mm256_cvtepi32_ps(xi), half), ox);
-            /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
-            const __m256 z = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(zr, _mm256_mul_ps(zx, dx)), _mm256_setzero_ps()),
-                                           _mm256_set1_ps(1.0f));
-            __m256 pass = inside;
-            if (!always) {
-                __m256 t = _mm256_cmp_ps(z, stored, _CMP_GT_OQ);
-                if (lequal) t = _mm256_or_ps(t, _mm256_cmp_ps(z, stored, _CMP_EQ_OQ));
-                pass = _mm256_and_ps(pass, t);
-            }
-            const int mask = _mm256_movemask_ps(pass);
-            if (!mask) continue;
-            passed += (uint64_t)(((0x4332322132212110u >> ((mask & 15) * 4)) & 15u) +
-                                 ((0x4332322132212110u >> ((mask >> 4) * 4)) & 15u));
-            if (dwrite) {
-                const __m256 nd = _mm256_or_ps(_mm256_and_ps(pass, z), _mm256_andnot_ps(pass, stored));
-                if (n == 8) {
-                    _mm256_storeu_ps(depth + x, nd);
-                } else {
-                    _mm256_storeu_ps(tmpd, nd);
-                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
-                }
-            }
-            __m256 c[3];
-            if (F & RF_CONSTANT) {
-                c[0] = flat[0], c[1] = flat[1], c[2] = flat[2];
-            } else {
-                __m256 b1 = _mm256_add_ps(m1r, _mm256_mul_ps(m1x, dx)), b2 = _mm256_add_ps(m2r, _mm256_mul_ps(m2x, dx));
-                if (F & RF_PERSPECTIVE) {
-                    const __m256 r = _mm256_div_ps(one, _mm256_add_ps(qr, _mm256_mul_ps(qx, dx)));
-                    b1 = _mm256_mul_ps(b1, r);
-                    b2 = _mm256_mul_ps(b2, r);
-                }
-                for (int k = 0; k < 3; k++)
-                    c[k] = _mm256_add_ps(_mm256_add_ps(v0[k], _mm256_mul_ps(b1, d1[k])), _mm256_mul_ps(b2, d2[k]));
-            }
-            __m256i q[3];
-            for (int k = 0; k < 3; k++) {
-                const __m256 v = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(c[k], zero), one), s255);
-                const __m256i t = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
-                q[k] = _mm256_and_si256(t, _mm256_castps_si256(_mm256_cmp_ps(v, half, _CMP_GE_OQ)));
-            }
-            const __m256i px = _mm256_or_si256(_mm256_or_si256(q[0], _mm256_slli_epi32(q[1], 8)),
-                                               _mm256_or_si256(_mm256_slli_epi32(q[2], 16), alpha));
-            const __m256i pm = _mm256_castps_si256(pass);
-            uint8_t *dst = rgba + (size_t)x * 4;
-            uint8_t tmpc[32] = {0};
-            if (n < 8) memcpy(tmpc, dst, (size_t)n * 4);
-            const __m256i old = _mm256_loadu_si256((const __m256i *)(const void *)(n == 8 ? dst : tmpc));
-            const __m256i out = _mm256_or_si256(_mm256_and_si256(pm, px), _mm256_andnot_si256(pm, old));
-            if (n == 8) {
-                _mm256_storeu_si256((__m256i *)(void *)dst, out);
-            } else {
-                _mm256_storeu_si256((__m256i *)(void *)tmpc, out);
-                memcpy(dst, tmpc, (size_t)n * 4);
-            }
-        }
-    }
-    *tested_out += tested;
-    return passed;
-}
-#endif
-
 /* ---- Phong with the built-in GL terms, several pixels at a time ----
  * raster_lanes.h, instantiated here for SSE2 (4 lanes, always available on
  * x86-64) and, where the compiler can target it, AVX2 (8 lanes); the
@@ -427,6 +209,9 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_I2F _mm_castsi128_ps
 #define PL_ADDI _mm_add_epi32
 #define PL_LTI(a, b) _mm_cmpgt_epi32(b, a)
+#define PL_GTI _mm_cmpgt_epi32
+#define PL_SUBI _mm_sub_epi32
+#define PL_ANDNOTI _mm_andnot_si128
 #define PL_LOADUI(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
@@ -468,6 +253,9 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #undef PL_I2F
 #undef PL_ADDI
 #undef PL_LTI
+#undef PL_GTI
+#undef PL_SUBI
+#undef PL_ANDNOTI
 #undef PL_LOADUI
 #undef PL_STOREUI
 #undef PL_IOTA
@@ -511,11 +299,24 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_I2F _mm256_castsi256_ps
 #define PL_ADDI _mm256_add_epi32
 #define PL_LTI(a, b) _mm256_cmpgt_epi32(b, a)
+#define PL_GTI _mm256_cmpgt_epi32
+#define PL_SUBI _mm256_sub_epi32
+#define PL_ANDNOTI _mm256_andnot_si256
 #define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
 #include "raster_lanes.h"
 /* entry points with the flags fixed, callable from baseline code */
+#define COLOR_ENTRY(name, flags)                                                                                  \
+    SR__NOINLINE PL_TARGET static uint64_t name(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0, int x1,  \
+                                                int y1, bool always, bool lequal, bool dwrite, uint64_t *tested)  \
+    {                                                                                                             \
+        return rows_color_8(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, tested, flags);                      \
+    }
+COLOR_ENTRY(rows_color_8_constant, RF_CONSTANT)
+COLOR_ENTRY(rows_color_8_affine, RF_COLOR)
+COLOR_ENTRY(rows_color_8_persp, RF_COLOR | RF_PERSPECTIVE)
+#undef COLOR_ENTRY
 SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_persp(const sr__raster_state *rs, const sr__tri *tri, int x0,
                                                            int y0, int x1, int y1, uint64_t *tested, sr__counters *c)
 {
@@ -558,10 +359,12 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
 #ifdef SR__AVX2
         if (rs->simd >= SR_SIMD_AVX2)
-            passed = rows_avx2(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
+            passed = (F & RF_CONSTANT)      ? rows_color_8_constant(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
+                     : (F & RF_PERSPECTIVE) ? rows_color_8_persp(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
+                                            : rows_color_8_affine(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);
         else
 #endif
-            passed = rows_simd(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
+            passed = rows_color_4(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
         y1 = y0 - 1; /* done: skip the scalar rows */
     }
     if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */

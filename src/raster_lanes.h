@@ -34,6 +34,12 @@
 #define phong_tri PL(phong_tri)
 #define phong_batch PL(phong_batch)
 #define rows_phong_simd PL(rows_phong)
+#define cover PL(cover)
+#define cover_init PL(cover_init)
+#define edge_mask PL(edge_mask)
+#define color_consts PL(color_consts)
+#define color_group PL(color_group)
+#define rows_color PL(rows_color)
 #define PL_ALL ((1 << PL_W) - 1)
 
 /* Three coordinates of PL_W lanes, passed by value so they stay in
@@ -64,6 +70,204 @@ PL_FN v3q v3q_normalize(v3q v, v3q fallback, PL_V *ok)
     *ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
     const PL_V inv = PL_DIV(PL_SET1(1.0f), PL_SQRT(d));
     return v3q_sel(*ok, v3q_scale(v, inv), fallback);
+}
+
+/* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
+PL_FN PL_I lanes_unorm8(PL_V c)
+{
+    const PL_V half = PL_SET1(0.5f), v = PL_MUL(c, PL_SET1(255.0f));
+    return PL_ANDI(PL_FTOI(PL_ADD(v, half)), PL_F2I(PL_GE(v, half)));
+}
+
+/* ---- coverage by groups of PL_W pixels ----
+ * A group is PL_W pixels of one row starting at a multiple of PL_W, so it
+ * never leaves its tile (tiles are multiples of 64 pixels wide): the lanes a
+ * group does not cover are written back with their old values, and no other
+ * thread touches them. For a triangle whose edge functions fit in 32 bits
+ * over its rectangle (every triangle up to ~180 pixels across), the three
+ * edge values of a group's lanes are stepped by integer adds, PL_W A_i to
+ * the next group and B_i to the next row: exact, so coverage is the scalar
+ * path's (E_i >= 0 for all i) without a per-row span search. Larger
+ * triangles take row_span's exact spans. */
+typedef struct cover {
+    PL_I row[3];       /* E_i at the lanes of the current row's first group */
+    PL_I gstep[3];     /* PL_W A_i */
+    PL_I rstep[3];     /* B_i */
+    PL_I first, last;  /* lanes inside [x0, x1] in the first / last group */
+    int gx0, groups;
+} cover;
+
+/* Lanes x + i with lo <= x + i <= hi, as a vector mask. */
+PL_FN PL_I edge_mask(int x, int lo, int hi)
+{
+    const PL_I xi = PL_ADDI(PL_SET1I(x), PL_IOTA);
+    return PL_ANDI(PL_GTI(xi, PL_SET1I(lo - 1)), PL_GTI(PL_SET1I(hi + 1), xi));
+}
+
+/* false when some value the walk forms (E at a point of [gx0, the end of
+ * one group past the last] x [y0, y1 + 1]) would not fit in int32: E is
+ * affine, so the extremes over that rectangle are at its corners. */
+PL_TARGET static bool cover_init(cover *cv, const sr__tri *t, int x0, int y0, int x1, int y1)
+{
+    const int gx0 = x0 & ~(PL_W - 1), groups = (x1 - gx0) / PL_W + 1;
+    const int64_t xs[2] = {gx0, (int64_t)gx0 + (int64_t)(groups + 1) * PL_W - 1}, ys[2] = {y0, (int64_t)y1 + 1};
+    for (int e = 0; e < 3; e++) {
+        const int64_t A = t->A[e], B = t->B[e], C = t->C[e];
+        if (A > INT32_MAX / PL_W || A < INT32_MIN / PL_W || B > INT32_MAX || B < INT32_MIN) return false;
+        for (int i = 0; i < 2; i++)
+            for (int j = 0; j < 2; j++) {
+                const int64_t v = A * xs[i] + B * ys[j] + C;
+                if (v > INT32_MAX || v < INT32_MIN) return false;
+            }
+    }
+    for (int e = 0; e < 3; e++) {
+        const int64_t A = t->A[e], base = A * gx0 + t->B[e] * y0 + t->C[e];
+        int32_t lane[PL_W];
+        for (int i = 0; i < PL_W; i++) lane[i] = (int32_t)(base + A * i);
+        cv->row[e] = PL_LOADUI(lane);
+        cv->gstep[e] = PL_SET1I((int)(A * PL_W));
+        cv->rstep[e] = PL_SET1I((int)t->B[e]);
+    }
+    cv->first = edge_mask(gx0, x0, x1);
+    cv->last = edge_mask(gx0 + (groups - 1) * PL_W, x0, x1);
+    cv->gx0 = gx0;
+    cv->groups = groups;
+    return true;
+}
+
+/* ---- the constant and colour variants ----
+ * Every lane computes exactly the scalar loop's expressions in the same
+ * order (the same IEEE single precision; max/min with the constant as
+ * second operand map NaN to it just like `x > lo ? x : lo`), so the bytes
+ * are those of the scalar path: test_raster compares them. */
+typedef struct color_consts {
+    PL_V ox, zx, qx, m1x, m2x, v0[3], d1[3], d2[3], flat[3];
+    size_t width;
+    bool always, lequal, dwrite;
+} color_consts;
+
+/* One group of row y at x: depth test on the lanes of `inside`, then the
+ * colour of the lanes that pass. Row constants: zr, qr, m1r, m2r. Adds the
+ * passing lanes to *passed (one per lane: -1 - -1). */
+PL_FN void color_group(const color_consts *k, sr_framebuffer *fb, int x, int y, PL_V inside, PL_V zr, PL_V qr,
+                       PL_V m1r, PL_V m2r, PL_I *passed, const unsigned F)
+{
+    const PL_V half = PL_SET1(0.5f), zero = PL_ZERO(), one = PL_SET1(1.0f);
+    float *depth = fb->depth + (size_t)y * k->width + (size_t)x;
+    uint8_t *dst = fb->rgba8 + ((size_t)y * k->width + (size_t)x) * 4;
+    /* only at the framebuffer's right edge may a group stick out of the
+     * row; there it goes through copies, lane by lane */
+    const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
+    float tmpd[PL_W];
+    uint32_t tmpc[PL_W];
+    if (n < PL_W) {
+        memset(tmpd, 0, sizeof tmpd);
+        memset(tmpc, 0, sizeof tmpc);
+        memcpy(tmpd, depth, (size_t)n * sizeof(float));
+        memcpy(tmpc, dst, (size_t)n * 4);
+    }
+    float *dp = n == PL_W ? depth : tmpd;
+    uint8_t *cp = n == PL_W ? dst : (uint8_t *)tmpc;
+    const PL_V stored = PL_LOADU(dp);
+    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(PL_ADDI(PL_SET1I(x), PL_IOTA)), half), k->ox);
+    /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
+    const PL_V z = PL_MIN(PL_MAX(PL_ADD(zr, PL_MUL(k->zx, dx)), zero), one);
+    PL_V pass = inside;
+    if (!k->always) {
+        PL_V t = PL_GT(z, stored);
+        if (k->lequal) t = PL_OR(t, PL_EQ(z, stored));
+        pass = PL_AND(pass, t);
+    }
+    if (!PL_MOVEMASK(pass)) return;
+    *passed = PL_SUBI(*passed, PL_F2I(pass));
+    if (k->dwrite) PL_STOREU(dp, v3q_sel1(pass, z, stored));
+    /* three named channels, no array: -O2 keeps them in registers */
+    PL_V c0, c1, c2;
+    if (F & RF_CONSTANT) {
+        c0 = k->flat[0], c1 = k->flat[1], c2 = k->flat[2];
+    } else {
+        PL_V b1 = PL_ADD(m1r, PL_MUL(k->m1x, dx)), b2 = PL_ADD(m2r, PL_MUL(k->m2x, dx));
+        if (F & RF_PERSPECTIVE) {
+            const PL_V r = PL_DIV(one, PL_ADD(qr, PL_MUL(k->qx, dx)));
+            b1 = PL_MUL(b1, r);
+            b2 = PL_MUL(b2, r);
+        }
+        c0 = PL_ADD(PL_ADD(k->v0[0], PL_MUL(b1, k->d1[0])), PL_MUL(b2, k->d2[0]));
+        c1 = PL_ADD(PL_ADD(k->v0[1], PL_MUL(b1, k->d1[1])), PL_MUL(b2, k->d2[1]));
+        c2 = PL_ADD(PL_ADD(k->v0[2], PL_MUL(b1, k->d1[2])), PL_MUL(b2, k->d2[2]));
+    }
+    const PL_I px = PL_ORI(PL_ORI(lanes_unorm8(PL_MIN(PL_MAX(c0, zero), one)),
+                                  PL_SLLI(lanes_unorm8(PL_MIN(PL_MAX(c1, zero), one)), 8)),
+                           PL_ORI(PL_SLLI(lanes_unorm8(PL_MIN(PL_MAX(c2, zero), one)), 16),
+                                  PL_SET1I((int)0xff000000u)));
+    const PL_I pm = PL_F2I(pass);
+    PL_STOREUI(cp, PL_ORI(PL_ANDI(pm, px), PL_ANDNOTI(pm, PL_LOADUI(cp))));
+    if (n < PL_W) {
+        memcpy(depth, tmpd, (size_t)n * sizeof(float));
+        memcpy(dst, tmpc, (size_t)n * 4);
+    }
+}
+
+/* The constant and colour variants over [x0, x1] x [y0, y1]: all rows of
+ * the triangle in one call, so the broadcasts happen once. Returns the
+ * fragments that passed the depth test; adds the tested ones to *tested. */
+PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0, int x1, int y1, bool always,
+                          bool lequal, bool dwrite, uint64_t *tested_out, const unsigned F)
+{
+    color_consts k;
+    k.ox = PL_SET1(tri->ox), k.zx = PL_SET1(tri->zx), k.qx = PL_SET1(tri->qx);
+    k.m1x = PL_SET1(tri->m1x), k.m2x = PL_SET1(tri->m2x);
+    for (int i = 0; i < 3; i++) {
+        k.v0[i] = PL_SET1(tri->v0[i]);
+        k.d1[i] = PL_SET1(tri->d1[i]);
+        k.d2[i] = PL_SET1(tri->d2[i]);
+    }
+    k.flat[0] = PL_SET1(tri->flat_color.x);
+    k.flat[1] = PL_SET1(tri->flat_color.y);
+    k.flat[2] = PL_SET1(tri->flat_color.z);
+    k.width = (size_t)fb->width;
+    k.always = always, k.lequal = lequal, k.dwrite = dwrite;
+    PL_I passed = PL_SET1I(0), tested = PL_SET1I(0);
+    uint64_t tested_rows = 0;
+    cover cv;
+    const bool edges = cover_init(&cv, tri, x0, y0, x1, y1);
+    for (int y = y0; y <= y1; y++) {
+        const float dy = ((float)y + 0.5f) - tri->oy;
+        const PL_V zr = PL_SET1(tri->z0 + tri->zy * dy), qr = PL_SET1(tri->q0 + tri->qy * dy);
+        const PL_V m1r = PL_SET1(tri->m10 + tri->m1y * dy), m2r = PL_SET1(tri->m20 + tri->m2y * dy);
+        if (edges) {
+            PL_I e0 = cv.row[0], e1 = cv.row[1], e2 = cv.row[2];
+            for (int g = 0; g < cv.groups; g++) {
+                /* inside: every E_i >= 0, i.e. no sign bit in e0 | e1 | e2 */
+                PL_I in = PL_GTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
+                e0 = PL_ADDI(e0, cv.gstep[0]);
+                e1 = PL_ADDI(e1, cv.gstep[1]);
+                e2 = PL_ADDI(e2, cv.gstep[2]);
+                if (g == 0) in = PL_ANDI(in, cv.first);
+                if (g == cv.groups - 1) in = PL_ANDI(in, cv.last);
+                if (!PL_MOVEMASK(PL_I2F(in))) continue;
+                tested = PL_SUBI(tested, in);
+                color_group(&k, fb, cv.gx0 + g * PL_W, y, PL_I2F(in), zr, qr, m1r, m2r, &passed, F);
+            }
+            for (int e = 0; e < 3; e++) cv.row[e] = PL_ADDI(cv.row[e], cv.rstep[e]);
+        } else {
+            int xa = x0, xb = x1;
+            if (!row_span(tri, y, &xa, &xb)) continue;
+            tested_rows += (uint64_t)(xb - xa + 1);
+            for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W)
+                color_group(&k, fb, x, y, PL_I2F(edge_mask(x, xa, xb)), zr, qr, m1r, m2r, &passed, F);
+        }
+    }
+    int32_t pl[PL_W], tl[PL_W];
+    PL_STOREUI(pl, passed);
+    PL_STOREUI(tl, tested);
+    uint64_t np = 0;
+    for (int i = 0; i < PL_W; i++) {
+        np += (uint64_t)pl[i];
+        tested_rows += (uint64_t)tl[i];
+    }
+    *tested_out += tested_rows;
+    return np;
 }
 
 /* powf on the lanes of `lanes` (libm, so the bits are the scalar path's). */
@@ -101,13 +305,6 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, int lanes)
     }
     r = PL_ANDNOT(PL_LT(r, tiny), r);
     return PL_AND(PL_GT(base, PL_ZERO()), r);
-}
-
-/* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
-PL_FN PL_I lanes_unorm8(PL_V c)
-{
-    const PL_V half = PL_SET1(0.5f), v = PL_MUL(c, PL_SET1(255.0f));
-    return PL_ANDI(PL_FTOI(PL_ADD(v, half)), PL_F2I(PL_GE(v, half)));
 }
 
 /* One light's broadcast constants, loaded once per triangle. */
@@ -408,4 +605,10 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef phong_tri
 #undef phong_batch
 #undef rows_phong_simd
+#undef cover
+#undef cover_init
+#undef edge_mask
+#undef color_consts
+#undef color_group
+#undef rows_color
 #undef PL_ALL
