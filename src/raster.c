@@ -210,6 +210,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_ADDI _mm_add_epi32
 #define PL_LTI(a, b) _mm_cmpgt_epi32(b, a)
 #define PL_GTI _mm_cmpgt_epi32
+#define PL_SEL(m, a, b) _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b))
 #define PL_SUBI _mm_sub_epi32
 #define PL_ANDNOTI _mm_andnot_si128
 #define PL_LOADUI(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
@@ -254,6 +255,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #undef PL_ADDI
 #undef PL_LTI
 #undef PL_GTI
+#undef PL_SEL
 #undef PL_SUBI
 #undef PL_ANDNOTI
 #undef PL_LOADUI
@@ -263,8 +265,8 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #ifdef SR__AVX2
 #define PL(name) name##_8
 #define PL_W 8
-#define PL_TARGET __attribute__((target("avx2")))
-#define PL_FN static inline __attribute__((always_inline, target("avx2")))
+#define PL_TARGET __attribute__((target("avx2,popcnt")))
+#define PL_FN static inline __attribute__((always_inline, target("avx2,popcnt")))
 #define PL_V __m256
 #define PL_I __m256i
 #define PL_ADD _mm256_add_ps
@@ -286,7 +288,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_SET1 _mm256_set1_ps
 #define PL_ZERO _mm256_setzero_ps
 #define PL_MOVEMASK _mm256_movemask_ps
-#define PL_COUNT(m) (count4((m) & 15) + count4((m) >> 4))
+#define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m))) /* every AVX2 CPU has POPCNT */
 #define PL_LOADU _mm256_loadu_ps
 #define PL_STOREU _mm256_storeu_ps
 #define PL_ITOF _mm256_cvtepi32_ps
@@ -300,6 +302,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_ADDI _mm256_add_epi32
 #define PL_LTI(a, b) _mm256_cmpgt_epi32(b, a)
 #define PL_GTI _mm256_cmpgt_epi32
+#define PL_SEL(m, a, b) _mm256_blendv_ps(b, a, m) /* m: all-ones or all-zero lanes */
 #define PL_SUBI _mm256_sub_epi32
 #define PL_ANDNOTI _mm256_andnot_si256
 #define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))

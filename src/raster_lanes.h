@@ -39,6 +39,8 @@
 #define edge_mask PL(edge_mask)
 #define color_consts PL(color_consts)
 #define color_group PL(color_group)
+#define color_group_edge PL(color_group_edge)
+#define color_row PL(color_row)
 #define rows_color PL(rows_color)
 #define PL_ALL ((1 << PL_W) - 1)
 
@@ -87,13 +89,16 @@ PL_FN PL_I lanes_unorm8(PL_V c)
  * over its rectangle (every triangle up to ~180 pixels across), the three
  * edge values of a group's lanes are stepped by integer adds, PL_W A_i to
  * the next group and B_i to the next row: exact, so coverage is the scalar
- * path's (E_i >= 0 for all i) without a per-row span search. Larger
- * triangles take row_span's exact spans. */
+ * path's (E_i >= 0 for all i) without a per-row span search. Lanes outside
+ * the triangle's bounding box are never inside its edges (the box holds
+ * every covered pixel centre), so no column mask is needed as long as the
+ * rectangle's sides are the box's, multiples of PL_W, or the framebuffer's
+ * right edge (where the group is cut to the row). Larger triangles, and
+ * rectangles cut elsewhere, take row_span's exact spans. */
 typedef struct cover {
     PL_I row[3];       /* E_i at the lanes of the current row's first group */
     PL_I gstep[3];     /* PL_W A_i */
     PL_I rstep[3];     /* B_i */
-    PL_I first, last;  /* lanes inside [x0, x1] in the first / last group */
     int gx0, groups;
 } cover;
 
@@ -104,11 +109,14 @@ PL_FN PL_I edge_mask(int x, int lo, int hi)
     return PL_ANDI(PL_GTI(xi, PL_SET1I(lo - 1)), PL_GTI(PL_SET1I(hi + 1), xi));
 }
 
-/* false when some value the walk forms (E at a point of [gx0, the end of
- * one group past the last] x [y0, y1 + 1]) would not fit in int32: E is
- * affine, so the extremes over that rectangle are at its corners. */
-PL_TARGET static bool cover_init(cover *cv, const sr__tri *t, int x0, int y0, int x1, int y1)
+/* false when the walk cannot be used: a side of [x0, x1] cuts the box off
+ * a group boundary, or some value the walk forms (E at a point of [gx0, the
+ * end of one group past the last] x [y0, y1 + 1]) would not fit in int32
+ * (E is affine, so the extremes over that rectangle are at its corners). */
+PL_TARGET static bool cover_init(cover *cv, const sr__tri *t, int x0, int y0, int x1, int y1, int width)
 {
+    if ((x0 != t->x0 && (x0 & (PL_W - 1))) || (x1 != t->x1 && ((x1 + 1) & (PL_W - 1)) && x1 != width - 1))
+        return false;
     const int gx0 = x0 & ~(PL_W - 1), groups = (x1 - gx0) / PL_W + 1;
     const int64_t xs[2] = {gx0, (int64_t)gx0 + (int64_t)(groups + 1) * PL_W - 1}, ys[2] = {y0, (int64_t)y1 + 1};
     for (int e = 0; e < 3; e++) {
@@ -128,8 +136,6 @@ PL_TARGET static bool cover_init(cover *cv, const sr__tri *t, int x0, int y0, in
         cv->gstep[e] = PL_SET1I((int)(A * PL_W));
         cv->rstep[e] = PL_SET1I((int)t->B[e]);
     }
-    cv->first = edge_mask(gx0, x0, x1);
-    cv->last = edge_mask(gx0 + (groups - 1) * PL_W, x0, x1);
     cv->gx0 = gx0;
     cv->groups = groups;
     return true;
@@ -142,53 +148,38 @@ PL_TARGET static bool cover_init(cover *cv, const sr__tri *t, int x0, int y0, in
  * are those of the scalar path: test_raster compares them. */
 typedef struct color_consts {
     PL_V ox, zx, qx, m1x, m2x, v0[3], d1[3], d2[3], flat[3];
-    size_t width;
+    PL_V zr, qr, m1r, m2r; /* the row's constants (rows_color sets them) */
     bool always, lequal, dwrite;
 } color_consts;
 
-/* One group of row y at x: depth test on the lanes of `inside`, then the
- * colour of the lanes that pass. Row constants: zr, qr, m1r, m2r. Adds the
- * passing lanes to *passed (one per lane: -1 - -1). */
-PL_FN void color_group(const color_consts *k, sr_framebuffer *fb, int x, int y, PL_V inside, PL_V zr, PL_V qr,
-                       PL_V m1r, PL_V m2r, PL_I *passed, const unsigned F)
+/* The pixels of `inside` in the group at depth / dst (x + 1/2 + i in cx):
+ * depth test, then the colour of the lanes that pass. Returns the number of
+ * lanes that passed. */
+PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL_V cx, PL_V inside, const unsigned F)
 {
-    const PL_V half = PL_SET1(0.5f), zero = PL_ZERO(), one = PL_SET1(1.0f);
-    float *depth = fb->depth + (size_t)y * k->width + (size_t)x;
-    uint8_t *dst = fb->rgba8 + ((size_t)y * k->width + (size_t)x) * 4;
-    /* only at the framebuffer's right edge may a group stick out of the
-     * row; there it goes through copies, lane by lane */
-    const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
-    float tmpd[PL_W];
-    uint32_t tmpc[PL_W];
-    if (n < PL_W) {
-        memset(tmpd, 0, sizeof tmpd);
-        memset(tmpc, 0, sizeof tmpc);
-        memcpy(tmpd, depth, (size_t)n * sizeof(float));
-        memcpy(tmpc, dst, (size_t)n * 4);
-    }
-    float *dp = n == PL_W ? depth : tmpd;
-    uint8_t *cp = n == PL_W ? dst : (uint8_t *)tmpc;
-    const PL_V stored = PL_LOADU(dp);
-    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(PL_ADDI(PL_SET1I(x), PL_IOTA)), half), k->ox);
+    const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f);
+    const PL_V stored = PL_LOADU(depth);
+    /* (x + 1/2) - ox: x + 1/2 is exact in cx, so this is the scalar dx */
+    const PL_V dx = PL_SUB(cx, k->ox);
     /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
-    const PL_V z = PL_MIN(PL_MAX(PL_ADD(zr, PL_MUL(k->zx, dx)), zero), one);
+    const PL_V z = PL_MIN(PL_MAX(PL_ADD(k->zr, PL_MUL(k->zx, dx)), zero), one);
     PL_V pass = inside;
     if (!k->always) {
         PL_V t = PL_GT(z, stored);
         if (k->lequal) t = PL_OR(t, PL_EQ(z, stored));
         pass = PL_AND(pass, t);
     }
-    if (!PL_MOVEMASK(pass)) return;
-    *passed = PL_SUBI(*passed, PL_F2I(pass));
-    if (k->dwrite) PL_STOREU(dp, v3q_sel1(pass, z, stored));
+    const int mask = PL_MOVEMASK(pass);
+    if (!mask) return 0;
+    if (k->dwrite) PL_STOREU(depth, PL_SEL(pass, z, stored));
     /* three named channels, no array: -O2 keeps them in registers */
     PL_V c0, c1, c2;
     if (F & RF_CONSTANT) {
         c0 = k->flat[0], c1 = k->flat[1], c2 = k->flat[2];
     } else {
-        PL_V b1 = PL_ADD(m1r, PL_MUL(k->m1x, dx)), b2 = PL_ADD(m2r, PL_MUL(k->m2x, dx));
+        PL_V b1 = PL_ADD(k->m1r, PL_MUL(k->m1x, dx)), b2 = PL_ADD(k->m2r, PL_MUL(k->m2x, dx));
         if (F & RF_PERSPECTIVE) {
-            const PL_V r = PL_DIV(one, PL_ADD(qr, PL_MUL(k->qx, dx)));
+            const PL_V r = PL_DIV(one, PL_ADD(k->qr, PL_MUL(k->qx, dx)));
             b1 = PL_MUL(b1, r);
             b2 = PL_MUL(b2, r);
         }
@@ -200,12 +191,34 @@ PL_FN void color_group(const color_consts *k, sr_framebuffer *fb, int x, int y, 
                                   PL_SLLI(lanes_unorm8(PL_MIN(PL_MAX(c1, zero), one)), 8)),
                            PL_ORI(PL_SLLI(lanes_unorm8(PL_MIN(PL_MAX(c2, zero), one)), 16),
                                   PL_SET1I((int)0xff000000u)));
-    const PL_I pm = PL_F2I(pass);
-    PL_STOREUI(cp, PL_ORI(PL_ANDI(pm, px), PL_ANDNOTI(pm, PL_LOADUI(cp))));
-    if (n < PL_W) {
-        memcpy(depth, tmpd, (size_t)n * sizeof(float));
-        memcpy(dst, tmpc, (size_t)n * 4);
-    }
+    PL_STOREUI(dst, PL_F2I(PL_SEL(pass, PL_I2F(px), PL_I2F(PL_LOADUI(dst)))));
+    return PL_COUNT(mask);
+}
+
+/* A group that sticks out of the row at the framebuffer's right edge (only
+ * the lanes below n exist): through copies, lane by lane. */
+PL_TARGET static unsigned color_group_edge(const color_consts *k, float *depth, uint8_t *dst, int n, PL_V cx,
+                                           PL_V inside, const unsigned F)
+{
+    float tmpd[PL_W] = {0};
+    uint32_t tmpc[PL_W] = {0};
+    memcpy(tmpd, depth, (size_t)n * sizeof(float));
+    memcpy(tmpc, dst, (size_t)n * 4);
+    inside = PL_AND(inside, PL_I2F(PL_GTI(PL_SET1I(n), PL_IOTA)));
+    const unsigned passed = color_group(k, tmpd, (uint8_t *)tmpc, cx, inside, F);
+    memcpy(depth, tmpd, (size_t)n * sizeof(float));
+    memcpy(dst, tmpc, (size_t)n * 4);
+    return passed;
+}
+
+/* The row constants of every plane: functions of y alone. */
+PL_FN void color_row(color_consts *k, const sr__tri *tri, int y)
+{
+    const float dy = ((float)y + 0.5f) - tri->oy;
+    k->zr = PL_SET1(tri->z0 + tri->zy * dy);
+    k->qr = PL_SET1(tri->q0 + tri->qy * dy);
+    k->m1r = PL_SET1(tri->m10 + tri->m1y * dy);
+    k->m2r = PL_SET1(tri->m20 + tri->m2y * dy);
 }
 
 /* The constant and colour variants over [x0, x1] x [y0, y1]: all rows of
@@ -225,49 +238,63 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
     k.flat[0] = PL_SET1(tri->flat_color.x);
     k.flat[1] = PL_SET1(tri->flat_color.y);
     k.flat[2] = PL_SET1(tri->flat_color.z);
-    k.width = (size_t)fb->width;
     k.always = always, k.lequal = lequal, k.dwrite = dwrite;
-    PL_I passed = PL_SET1I(0), tested = PL_SET1I(0);
-    uint64_t tested_rows = 0;
+    const size_t width = (size_t)fb->width;
+    const PL_V centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
+    uint64_t passed = 0, tested = 0;
     cover cv;
-    const bool edges = cover_init(&cv, tri, x0, y0, x1, y1);
-    for (int y = y0; y <= y1; y++) {
-        const float dy = ((float)y + 0.5f) - tri->oy;
-        const PL_V zr = PL_SET1(tri->z0 + tri->zy * dy), qr = PL_SET1(tri->q0 + tri->qy * dy);
-        const PL_V m1r = PL_SET1(tri->m10 + tri->m1y * dy), m2r = PL_SET1(tri->m20 + tri->m2y * dy);
-        if (edges) {
+    if (cover_init(&cv, tri, x0, y0, x1, y1, fb->width)) {
+        /* groups [0, full) lie inside the row; a last one may stick out */
+        const int full = (fb->width - cv.gx0) / PL_W < cv.groups ? (fb->width - cv.gx0) / PL_W : cv.groups;
+        const PL_V cx0 = PL_ADD(PL_SET1((float)cv.gx0), centre);
+        for (int y = y0; y <= y1; y++) {
+            color_row(&k, tri, y);
             PL_I e0 = cv.row[0], e1 = cv.row[1], e2 = cv.row[2];
+            cv.row[0] = PL_ADDI(e0, cv.rstep[0]);
+            cv.row[1] = PL_ADDI(e1, cv.rstep[1]);
+            cv.row[2] = PL_ADDI(e2, cv.rstep[2]);
+            /* x + 1/2 per lane, exact (integers below 2^23 plus 1/2) */
+            PL_V cx = cx0;
+            const size_t at = (size_t)y * width + (size_t)cv.gx0;
+            float *dp = fb->depth + at;
+            uint8_t *cp = fb->rgba8 + at * 4;
             for (int g = 0; g < cv.groups; g++) {
                 /* inside: every E_i >= 0, i.e. no sign bit in e0 | e1 | e2 */
-                PL_I in = PL_GTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
+                const PL_I in = PL_GTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
+                const int m = PL_MOVEMASK(PL_I2F(in));
+                if (m) {
+                    tested += PL_COUNT(m);
+                    passed += g < full ? color_group(&k, dp, cp, cx, PL_I2F(in), F)
+                                       : color_group_edge(&k, dp, cp, fb->width - (cv.gx0 + g * PL_W), cx,
+                                                          PL_I2F(in), F);
+                }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
                 e1 = PL_ADDI(e1, cv.gstep[1]);
                 e2 = PL_ADDI(e2, cv.gstep[2]);
-                if (g == 0) in = PL_ANDI(in, cv.first);
-                if (g == cv.groups - 1) in = PL_ANDI(in, cv.last);
-                if (!PL_MOVEMASK(PL_I2F(in))) continue;
-                tested = PL_SUBI(tested, in);
-                color_group(&k, fb, cv.gx0 + g * PL_W, y, PL_I2F(in), zr, qr, m1r, m2r, &passed, F);
+                cx = PL_ADD(cx, PL_SET1((float)PL_W));
+                dp += PL_W;
+                cp += PL_W * 4;
             }
-            for (int e = 0; e < 3; e++) cv.row[e] = PL_ADDI(cv.row[e], cv.rstep[e]);
-        } else {
+        }
+    } else {
+        for (int y = y0; y <= y1; y++) {
             int xa = x0, xb = x1;
             if (!row_span(tri, y, &xa, &xb)) continue;
-            tested_rows += (uint64_t)(xb - xa + 1);
-            for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W)
-                color_group(&k, fb, x, y, PL_I2F(edge_mask(x, xa, xb)), zr, qr, m1r, m2r, &passed, F);
+            tested += (uint64_t)(xb - xa + 1);
+            color_row(&k, tri, y);
+            float *drow = fb->depth + (size_t)y * width;
+            uint8_t *crow = fb->rgba8 + (size_t)y * width * 4;
+            for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
+                const PL_V in = PL_I2F(edge_mask(x, xa, xb));
+                const PL_V cx = PL_ADD(PL_SET1((float)x), centre);
+                passed += x + PL_W <= fb->width
+                              ? color_group(&k, drow + x, crow + (size_t)x * 4, cx, in, F)
+                              : color_group_edge(&k, drow + x, crow + (size_t)x * 4, fb->width - x, cx, in, F);
+            }
         }
     }
-    int32_t pl[PL_W], tl[PL_W];
-    PL_STOREUI(pl, passed);
-    PL_STOREUI(tl, tested);
-    uint64_t np = 0;
-    for (int i = 0; i < PL_W; i++) {
-        np += (uint64_t)pl[i];
-        tested_rows += (uint64_t)tl[i];
-    }
-    *tested_out += tested_rows;
-    return np;
+    *tested_out += tested;
+    return passed;
 }
 
 /* powf on the lanes of `lanes` (libm, so the bits are the scalar path's). */
@@ -610,5 +637,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef edge_mask
 #undef color_consts
 #undef color_group
+#undef color_group_edge
+#undef color_row
 #undef rows_color
 #undef PL_ALL
