@@ -66,14 +66,14 @@ static void run_tile(void *arg, int t)
 
 /* Probe: would this culled triangle have covered the probe pixel? Set it
  * up again without culling and test the pixel. */
-static void report_culled(const sr__draw_setup *s, const sr_framebuffer *fb, const sr__vtx *const *pv, int np, int nvar,
-                          int source, sr_vec3 fn)
+static void report_culled(const sr__draw_setup *s, const sr_framebuffer *fb, const sr__vtx *const *pv,
+                          const sr__svtx *const *ps, int np, int nvar, int source, sr_vec3 fn)
 {
     const sr_probe *pr = s->draw.probe;
     for (int k = 1; k + 1 < np; k++) {
         sr__tri t;
-        if (sr__setup_triangle(pv[0], pv[k], pv[k + 1], nvar, fb->width, fb->height, s->subpixel_bits, SR_CULL_NONE,
-                               s->front_cw, s->perspective, &t) != SR__SETUP_OK)
+        if (sr__setup_triangle(pv[0], pv[k], pv[k + 1], ps[0], ps[k], ps[k + 1], nvar, fb->width, fb->height,
+                               s->subpixel_bits, SR_CULL_NONE, s->front_cw, s->perspective, &t) != SR__SETUP_OK)
             continue;
         if (!sr__raster_covers(&t, pr->x, pr->y)) continue;
         sr_probe_hit h;
@@ -115,6 +115,7 @@ typedef struct geo_job {
     const sr__draw_setup *s;
     const sr_framebuffer *fb;
     sr__vtx *verts;
+    sr__svtx *screen;           /* sr__project of the vertices with gcode 0 */
     sr_vec3 *eye;
     uint8_t *valid, *code, *gcode;
     float gx, gy;
@@ -141,6 +142,11 @@ static void vertex_chunk_run(void *arg, int c)
     for (int v = begin; v < end; v++) {
         j->code[v] = j->valid[v] ? (uint8_t)sr__clip_outcode(j->verts[v].clip, 1.0f, 1.0f) : 0;
         j->gcode[v] = j->valid[v] ? (uint8_t)sr__clip_outcode(j->verts[v].clip, j->gx, j->gy) : 0;
+        /* projected once here, not once per triangle using the vertex
+         * (~6): only triangles whose vertices all have gcode 0 skip the
+         * clipper and read this */
+        if (j->valid[v] && !j->gcode[v])
+            j->screen[v] = sr__project(j->verts[v].clip, j->fb->width, j->fb->height, j->s->subpixel_bits);
     }
 }
 
@@ -169,7 +175,9 @@ static void geo_chunk_run(void *arg, int c)
         }
         unsigned ga = j->gcode[ia], gb = j->gcode[ib], gc = j->gcode[ic];
         sr__vtx poly[SR__MAX_CLIP_VERTS];
+        sr__svtx spoly[SR__MAX_CLIP_VERTS];
         const sr__vtx *pv[SR__MAX_CLIP_VERTS];
+        const sr__svtx *ps[SR__MAX_CLIP_VERTS];
         int np = 3;
         if (ga | gb | gc) {
             st->triangles_clipped++;
@@ -179,21 +187,35 @@ static void geo_chunk_run(void *arg, int c)
                 st->triangles_outside++;
                 continue;
             }
-            for (int k = 0; k < np; k++) pv[k] = &poly[k];
+            for (int k = 0; k < np; k++) {
+                pv[k] = &poly[k];
+                spoly[k] = sr__project(poly[k].clip, fb->width, fb->height, s->subpixel_bits);
+                ps[k] = &spoly[k];
+            }
         } else {
             for (int k = 0; k < 3; k++) pv[k] = tv[k];
+            ps[0] = &j->screen[ia];
+            ps[1] = &j->screen[ib];
+            ps[2] = &j->screen[ic];
         }
-        sr_vec3 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
+        /* the face normal only for the triangles that get drawn (or
+         * probed): most culled ones never need it */
+        sr_vec3 fn = sr_v3(0, 0, 0);
+        bool have_fn = false;
         bool have_color = !s->face_lighting;
         sr_vec3 tri_color = j->draw_color;
         int degenerate_pieces = 0;
         for (int k = 1; k + 1 < np; k++) {
             sr__tri *t = &j->tris[g->out_start + g->out_count];
-            int res = sr__setup_triangle(pv[0], pv[k], pv[k + 1], nvar, fb->width, fb->height, s->subpixel_bits,
-                                         s->draw.cull, s->front_cw, s->perspective, t);
+            int res = sr__setup_triangle(pv[0], pv[k], pv[k + 1], ps[0], ps[k], ps[k + 1], nvar, fb->width,
+                                         fb->height, s->subpixel_bits, s->draw.cull, s->front_cw, s->perspective, t);
+            if (res != SR__SETUP_DEGENERATE && !have_fn) {
+                fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
+                have_fn = true;
+            }
             if (res == SR__SETUP_CULLED) {
                 st->triangles_culled++;
-                if (s->draw.probe) report_culled(s, fb, pv, np, nvar, i, fn);
+                if (s->draw.probe) report_culled(s, fb, pv, ps, np, nvar, i, fn);
                 break; /* the pieces of one triangle all face the same way */
             }
             if (res == SR__SETUP_DEGENERATE) {
@@ -243,7 +265,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
 
     /* ---- vertex stage, in chunks (in parallel when there are threads) ---- */
     size_t vbytes;
-    if (!sr__mul_size((size_t)nv, sizeof(sr__vtx) + sizeof(sr_vec3) + 3, &vbytes))
+    if (!sr__mul_size((size_t)nv, sizeof(sr__svtx) + sizeof(sr__vtx) + sizeof(sr_vec3) + 3, &vbytes))
         return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: vertex buffer size overflows");
     uint8_t *vmem = sr__scratch(ctx, SLOT_VERTS, vbytes);
     if (!vmem) return sr__error(ctx, SR_ERR_NOMEM, "sr_draw: out of memory for %d vertices", nv);
@@ -257,9 +279,10 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     memset(&gj, 0, sizeof gj);
     gj.s = s;
     gj.fb = fb;
-    gj.verts = (sr__vtx *)vmem;
-    gj.eye = (sr_vec3 *)(vmem + (size_t)nv * sizeof(sr__vtx));
-    gj.valid = vmem + (size_t)nv * (sizeof(sr__vtx) + sizeof(sr_vec3));
+    gj.screen = (sr__svtx *)(void *)vmem; /* scratch is 16-byte aligned; sr__svtx first keeps its 8 */
+    gj.verts = (sr__vtx *)(void *)(vmem + (size_t)nv * sizeof(sr__svtx));
+    gj.eye = (sr_vec3 *)(void *)(vmem + (size_t)nv * (sizeof(sr__svtx) + sizeof(sr__vtx)));
+    gj.valid = vmem + (size_t)nv * (sizeof(sr__svtx) + sizeof(sr__vtx) + sizeof(sr_vec3));
     gj.code = gj.valid + nv;
     gj.gcode = gj.code + nv; /* outcodes: frustum, guard band */
     gj.gx = sr__guard_band(fb->width);
@@ -356,7 +379,15 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     rs.nvar = nvar;
     sr__raster_counts total;
     memset(&total, 0, sizeof total);
-    const int tile = SR__TILE_SIZE;
+    /* Tiles: big enough that few triangles straddle two (each straddle
+     * costs a second set-up of its rows), small enough that a tile's
+     * colour and depth (256^2: 512 KB) stay in cache between its clear and
+     * its triangles, and at least 8 per thread so the dynamic hand-out
+     * balances. Any size gives the same bytes. */
+    int tile = SR__TILE_MAX;
+    while (tile > SR__TILE_SIZE &&
+           ((fb->width + tile - 1) / tile) * ((fb->height + tile - 1) / tile) < 8 * ctx->threads)
+        tile /= 2;
     int tiles_x = (fb->width + tile - 1) / tile;
     int tiles_y = (fb->height + tile - 1) / tile;
     int ntiles = tiles_x * tiles_y;

@@ -20,7 +20,10 @@
 #define SR__MAX_VARYINGS SR_MAX_VARYINGS
 /* 3 vertices + one per clipping plane (w > 0, near, far, 4 guard-band sides). */
 #define SR__MAX_CLIP_VERTS 10
+/* Screen tiles are SR__TILE_SIZE .. SR__TILE_MAX pixels square, powers of
+ * two (draw.c picks per draw): multiples of every SIMD group width. */
 #define SR__TILE_SIZE 64
+#define SR__TILE_MAX 256
 
 /* ---- lights, prepared per draw (light.c) ---- */
 typedef struct sr__light {
@@ -191,6 +194,26 @@ static inline int64_t sr__snap(float v, int bits)
 }
 int64_t sr__floor_div(int64_t a, int64_t b); /* b > 0 */
 
+/* A vertex in window space: snapped position, depth z/w, and 1/w. Every
+ * path that rasterises (the vertex stage for unclipped vertices, setup for
+ * clipped ones, the polygon path) projects with this one function, so a
+ * vertex shared by two triangles lands on the same fixed-point position. */
+typedef struct sr__svtx {
+    int64_t X, Y;
+    float z, iw;
+} sr__svtx;
+static inline sr__svtx sr__project(sr_vec4 clip, int width, int height, int bits)
+{
+    sr__svtx o;
+    const float iw = 1.0f / clip.w;
+    const float xn = clip.x * iw, yn = clip.y * iw;
+    o.X = sr__snap((xn * 0.5f + 0.5f) * (float)width, bits);
+    o.Y = sr__snap((0.5f - yn * 0.5f) * (float)height, bits);
+    o.z = clip.z * iw;
+    o.iw = iw;
+    return o;
+}
+
 /* The output of one pixel: clamp to [0, 1] (NaN -> 0), 8-bit by the
  * library's rule, alpha 255, and the float target when there is one. */
 static inline void sr__write_pixel(sr_framebuffer *fb, size_t idx, sr_vec3 c)
@@ -211,9 +234,10 @@ static inline void sr__write_pixel(sr_framebuffer *fb, size_t idx, sr_vec3 c)
 
 /* setup.c: 0 on success, else the reason the triangle produced nothing. */
 enum { SR__SETUP_OK = 0, SR__SETUP_CULLED, SR__SETUP_DEGENERATE, SR__SETUP_EMPTY };
-int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, int nvar,
-                       int width, int height, int subpixel_bits, sr_cull cull, bool front_cw,
-                       bool perspective, sr__tri *out);
+/* s0..s2: the vertices' sr__project (same order as v0..v2). */
+int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, const sr__svtx *s0,
+                       const sr__svtx *s1, const sr__svtx *s2, int nvar, int width, int height, int subpixel_bits,
+                       sr_cull cull, bool front_cw, bool perspective, sr__tri *out);
 
 /* raster.c: rasterises tri over the pixel rectangle [rx0,rx1] x [ry0,ry1]
  * (sr__raster_probe: the same arithmetic at the probe pixel only, with

@@ -261,17 +261,14 @@ static bool project(const sr__draw_setup *s, const sr__vtx *const *v, int n, int
     f->one = (int64_t)1 << bits;
     f->half = f->one >> 1;
     for (int i = 0; i < n; i++) {
-        /* the same float expressions as setup.c, so the snapped positions
-         * are bit-identical to the triangle path's */
-        float iw = 1.0f / v[i]->clip.w;
-        float xn = v[i]->clip.x * iw, yn = v[i]->clip.y * iw;
-        float fx = (xn * 0.5f + 0.5f) * (float)width;
-        float fy = (0.5f - yn * 0.5f) * (float)height;
+        /* the triangle path's projection, so the snapped positions are
+         * bit-identical to it */
+        const sr__svtx sv = sr__project(v[i]->clip, width, height, bits);
         corner *c = &f->c[i];
-        c->X = sr__snap(fx, bits);
-        c->Y = sr__snap(fy, bits);
-        float q = s->perspective ? iw : 1.0f;
-        c->a[0] = v[i]->clip.z * iw;
+        c->X = sv.X;
+        c->Y = sv.Y;
+        float q = s->perspective ? sv.iw : 1.0f;
+        c->a[0] = sv.z;
         c->a[1] = q;
         for (int k = 0; k < nvar; k++) c->a[2 + k] = v[i]->var[k] * q;
     }

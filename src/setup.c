@@ -22,22 +22,13 @@ int64_t sr__floor_div(int64_t a, int64_t b) /* b > 0 */
     return q;
 }
 
-int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, int nvar, int width, int height,
-                       int bits, sr_cull cull, bool front_cw, bool perspective, sr__tri *t)
+int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, const sr__svtx *s0,
+                       const sr__svtx *s1, const sr__svtx *s2, int nvar, int width, int height, int bits, sr_cull cull,
+                       bool front_cw, bool perspective, sr__tri *t)
 {
     const sr__vtx *v[3] = {v0, v1, v2};
-    float fx[3], fy[3], z[3], q[3];
-    int64_t X[3], Y[3];
-    for (int i = 0; i < 3; i++) {
-        float iw = 1.0f / v[i]->clip.w;
-        float xn = v[i]->clip.x * iw, yn = v[i]->clip.y * iw;
-        fx[i] = (xn * 0.5f + 0.5f) * (float)width;
-        fy[i] = (0.5f - yn * 0.5f) * (float)height;
-        z[i] = v[i]->clip.z * iw;
-        q[i] = iw;
-        X[i] = sr__snap(fx[i], bits);
-        Y[i] = sr__snap(fy[i], bits);
-    }
+    const int64_t X[3] = {s0->X, s1->X, s2->X}, Y[3] = {s0->Y, s1->Y, s2->Y};
+    const float z[3] = {s0->z, s1->z, s2->z}, q[3] = {s0->iw, s1->iw, s2->iw};
     int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
     if (area2 == 0) return SR__SETUP_DEGENERATE;
     /* y points down, so a positive area is clockwise as the viewer sees
