@@ -34,6 +34,8 @@
 #define phong_tri PL(phong_tri)
 #define phong_batch PL(phong_batch)
 #define rows_phong_simd PL(rows_phong)
+#define phong_queue PL(phong_queue)
+#define phong_group PL(phong_group)
 #define cover PL(cover)
 #define cover_init PL(cover_init)
 #define edge_mask PL(edge_mask)
@@ -516,13 +518,74 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
     }
 }
 
-/* The Phong GL variant's rows: rows_simd's traversal and depth test, PL_W
- * pixels at a time; the pixels that pass go to a queue and are shaded PL_W
- * at a time whatever row they come from, so the lanes stay full on the
- * short rows of small triangles. Returns the fragments that passed (all
- * shaded). */
+/* The Phong queue: pixels that passed the depth test, shaded PL_W at a
+ * time whatever row they come from, so the lanes stay full on the short
+ * rows of small triangles. At most (PL_W - 1) + PL_W entries. */
+typedef struct phong_queue {
+    int x[2 * PL_W], y[2 * PL_W], n;
+} phong_queue;
+
+/* One group of row y at x (x + 1/2 + i in cx; depth points at pixel x,
+ * n lanes exist): the depth test of the lanes of `inside`, the depth write,
+ * the passing lanes appended to the queue (and a batch shaded when it is
+ * full). Returns the lanes that passed. */
+PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phong_queue *q, float *depth, int n,
+                           PL_V cx, PL_V zr, PL_V zx, PL_V inside, int x, int y, bool always, bool lequal,
+                           bool dwrite, sr__counters *c, const unsigned F)
+{
+    float tmpd[PL_W] = {0};
+    float *dp = depth;
+    if (n < PL_W) { /* the framebuffer's right edge: only n lanes exist */
+        memcpy(tmpd, depth, (size_t)n * sizeof(float));
+        inside = PL_AND(inside, PL_I2F(PL_GTI(PL_SET1I(n), PL_IOTA)));
+        dp = tmpd;
+    }
+    const PL_V stored = PL_LOADU(dp);
+    const PL_V dx = PL_SUB(cx, pt->ox);
+    /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
+    const PL_V z = PL_MIN(PL_MAX(PL_ADD(zr, PL_MUL(zx, dx)), PL_ZERO()), PL_SET1(1.0f));
+    PL_V pass = inside;
+    if (!always) {
+        PL_V t = PL_GT(z, stored);
+        if (lequal) t = PL_OR(t, PL_EQ(z, stored));
+        pass = PL_AND(pass, t);
+    }
+    const int mask = PL_MOVEMASK(pass);
+    if (!mask) return 0;
+    if (dwrite) {
+        PL_STOREU(dp, PL_SEL(pass, z, stored));
+        if (n < PL_W) memcpy(depth, tmpd, (size_t)n * sizeof(float));
+    }
+    /* append the passing lanes: every slot this group can fill gets y in
+     * one store, x lane by lane (or in one store) */
+    PL_STOREUI(q->y + q->n, PL_SET1I(y));
+    if (mask == PL_ALL) {
+        PL_STOREUI(q->x + q->n, PL_ADDI(PL_SET1I(x), PL_IOTA));
+        q->n += PL_W;
+    } else {
+        int qn = q->n;
+#define APPEND(i) q->x[qn] = x + (i), qn += mask >> (i) & 1
+        APPEND(0), APPEND(1), APPEND(2), APPEND(3);
+#if PL_W == 8
+        APPEND(4), APPEND(5), APPEND(6), APPEND(7);
+#endif
+#undef APPEND
+        q->n = qn;
+    }
+    if (q->n >= PL_W) {
+        phong_batch(rs, pt, q->x, q->y, PL_ALL, c, F);
+        q->n -= PL_W;
+        PL_STOREUI(q->x, PL_LOADUI(q->x + PL_W));
+        PL_STOREUI(q->y, PL_LOADUI(q->y + PL_W));
+    }
+    return PL_COUNT(mask);
+}
+
+/* The Phong GL variant's rows: the colour rows' traversal (cover walk, or
+ * row spans for large triangles) and depth test, then the queue. Returns
+ * the fragments that passed (all shaded). */
 PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, int y1,
-                                    uint64_t *tested_out, sr__counters *c, const unsigned F)
+                               uint64_t *tested_out, sr__counters *c, const unsigned F)
 {
     sr_framebuffer *fb = rs->fb;
     const sr__shader *sh = rs->shader;
@@ -546,69 +609,55 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     pt.m10 = PL_SET1(tri->m10), pt.m1x = PL_SET1(tri->m1x), pt.m1y = PL_SET1(tri->m1y);
     pt.m20 = PL_SET1(tri->m20), pt.m2x = PL_SET1(tri->m2x), pt.m2y = PL_SET1(tri->m2y);
     pt.q0 = PL_SET1(tri->q0), pt.qx = PL_SET1(tri->qx), pt.qy = PL_SET1(tri->qy);
-    const PL_V half = PL_SET1(0.5f), ox = pt.ox, zx = PL_SET1(tri->zx);
-    const PL_I iota = PL_IOTA;
+    const PL_V zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     const size_t width = (size_t)fb->width;
-    int qx[2 * PL_W] = {0}, qy[2 * PL_W] = {0}, qn = 0; /* the queue: at most (PL_W - 1) + PL_W */
+    phong_queue q;
+    memset(&q, 0, sizeof q);
     uint64_t passed = 0, tested = 0;
-    for (int y = y0; y <= y1; y++) {
-        int xa = x0, xb = x1;
-        if (!row_span(tri, y, &xa, &xb)) continue;
-        tested += (uint64_t)(xb - xa + 1);
-        const float dy = ((float)y + 0.5f) - tri->oy;
-        const PL_V zr = PL_SET1(tri->z0 + tri->zy * dy);
-        float *restrict depth = fb->depth + (size_t)y * width;
-        const PL_I end = PL_SET1I(xb + 1);
-        for (int x = xa; x <= xb; x += PL_W) {
-            const PL_I xi = PL_ADDI(PL_SET1I(x), iota);
-            const PL_V inside = PL_I2F(PL_LTI(xi, end));
-            const int n = xb - x + 1 < PL_W ? xb - x + 1 : PL_W;
-            float tmpd[PL_W] = {0};
-            if (n < PL_W) memcpy(tmpd, depth + x, (size_t)n * sizeof(float));
-            const PL_V stored = n == PL_W ? PL_LOADU(depth + x) : PL_LOADU(tmpd);
-            const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), ox);
-            const PL_V z = PL_ADD(zr, PL_MUL(zx, dx));
-            PL_V pass = inside;
-            if (!always) {
-                PL_V t = PL_GT(z, stored);
-                if (lequal) t = PL_OR(t, PL_EQ(z, stored));
-                pass = PL_AND(pass, t);
-            }
-            const int mask = PL_MOVEMASK(pass);
-            if (!mask) continue;
-            passed += PL_COUNT(mask);
-            if (dwrite) {
-                const PL_V nd = v3q_sel1(pass, z, stored);
-                if (n == PL_W) {
-                    PL_STOREU(depth + x, nd);
-                } else {
-                    PL_STOREU(tmpd, nd);
-                    memcpy(depth + x, tmpd, (size_t)n * sizeof(float));
+    cover cv;
+    if (cover_init(&cv, tri, x0, y0, x1, y1, fb->width)) {
+        const PL_V cx0 = PL_ADD(PL_SET1((float)cv.gx0), centre);
+        for (int y = y0; y <= y1; y++) {
+            const float dy = ((float)y + 0.5f) - tri->oy;
+            const PL_V zr = PL_SET1(tri->z0 + tri->zy * dy);
+            PL_I e0 = cv.row[0], e1 = cv.row[1], e2 = cv.row[2];
+            cv.row[0] = PL_ADDI(e0, cv.rstep[0]);
+            cv.row[1] = PL_ADDI(e1, cv.rstep[1]);
+            cv.row[2] = PL_ADDI(e2, cv.rstep[2]);
+            PL_V cx = cx0;
+            float *dp = fb->depth + (size_t)y * width + (size_t)cv.gx0;
+            for (int g = 0, x = cv.gx0; g < cv.groups; g++, x += PL_W) {
+                const PL_I in = PL_GTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
+                const int m = PL_MOVEMASK(PL_I2F(in));
+                if (m) {
+                    tested += PL_COUNT(m);
+                    const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
+                    passed += phong_group(rs, &pt, &q, dp, n, cx, zr, zx, PL_I2F(in), x, y, always, lequal, dwrite,
+                                          c, F);
                 }
+                e0 = PL_ADDI(e0, cv.gstep[0]);
+                e1 = PL_ADDI(e1, cv.gstep[1]);
+                e2 = PL_ADDI(e2, cv.gstep[2]);
+                cx = PL_ADD(cx, PL_SET1((float)PL_W));
+                dp += PL_W;
             }
-            /* append the passing lanes: every slot this group can fill
-             * gets y in one store, x lane by lane (or in one store) */
-            PL_STOREUI(qy + qn, PL_SET1I(y));
-            if (mask == PL_ALL) {
-                PL_STOREUI(qx + qn, xi);
-                qn += PL_W;
-            } else {
-#define APPEND(i) qx[qn] = x + (i), qn += mask >> (i) & 1
-                APPEND(0), APPEND(1), APPEND(2), APPEND(3);
-#if PL_W == 8
-                APPEND(4), APPEND(5), APPEND(6), APPEND(7);
-#endif
-#undef APPEND
-            }
-            if (qn >= PL_W) {
-                phong_batch(rs, &pt, qx, qy, PL_ALL, c, F);
-                qn -= PL_W;
-                PL_STOREUI(qx, PL_LOADUI(qx + PL_W));
-                PL_STOREUI(qy, PL_LOADUI(qy + PL_W));
+        }
+    } else {
+        for (int y = y0; y <= y1; y++) {
+            int xa = x0, xb = x1;
+            if (!row_span(tri, y, &xa, &xb)) continue;
+            tested += (uint64_t)(xb - xa + 1);
+            const float dy = ((float)y + 0.5f) - tri->oy;
+            const PL_V zr = PL_SET1(tri->z0 + tri->zy * dy);
+            float *drow = fb->depth + (size_t)y * width;
+            for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
+                const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
+                passed += phong_group(rs, &pt, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), zr, zx,
+                                      PL_I2F(edge_mask(x, xa, xb)), x, y, always, lequal, dwrite, c, F);
             }
         }
     }
-    if (qn > 0) phong_batch(rs, &pt, qx, qy, (1 << qn) - 1, c, F);
+    if (q.n > 0) phong_batch(rs, &pt, q.x, q.y, (1 << q.n) - 1, c, F);
     *tested_out += tested;
     return passed;
 }
@@ -632,6 +681,8 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef phong_tri
 #undef phong_batch
 #undef rows_phong_simd
+#undef phong_queue
+#undef phong_group
 #undef cover
 #undef cover_init
 #undef edge_mask
