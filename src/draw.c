@@ -161,6 +161,8 @@ static void geo_chunk_run(void *arg, int c)
     sr_stats *st = &g->st;
     const sr__vtx *verts = j->verts;
     const sr_vec3 *eye = j->eye;
+    /* the probe reports culled triangles: they take the full path */
+    const bool fast_cull = s->draw.cull != SR_CULL_NONE && !s->draw.probe;
     for (int i = g->first; i < g->first + g->count; i++) {
         uint32_t ia = mesh->indices[3 * i], ib = mesh->indices[3 * i + 1], ic = mesh->indices[3 * i + 2];
         if (ia >= (uint32_t)nv || ib >= (uint32_t)nv || ic >= (uint32_t)nv || !j->valid[ia] || !j->valid[ib] ||
@@ -193,6 +195,17 @@ static void geo_chunk_run(void *arg, int c)
                 ps[k] = &spoly[k];
             }
         } else {
+            if (fast_cull) {
+                /* setup's own test on the snapped area, inline: most
+                 * triangles of a closed mesh end here */
+                const sr__svtx *a = &j->screen[ia], *b = &j->screen[ib], *cc = &j->screen[ic];
+                const int64_t area2 = (b->X - a->X) * (cc->Y - a->Y) - (b->Y - a->Y) * (cc->X - a->X);
+                const bool front = (area2 < 0) != s->front_cw;
+                if (area2 != 0 && ((s->draw.cull == SR_CULL_BACK && !front) || (s->draw.cull == SR_CULL_FRONT && front))) {
+                    st->triangles_culled++;
+                    continue;
+                }
+            }
             for (int k = 0; k < 3; k++) pv[k] = tv[k];
             ps[0] = &j->screen[ia];
             ps[1] = &j->screen[ib];
@@ -209,7 +222,7 @@ static void geo_chunk_run(void *arg, int c)
             sr__tri *t = &j->tris[g->out_start + g->out_count];
             int res = sr__setup_triangle(pv[0], pv[k], pv[k + 1], ps[0], ps[k], ps[k + 1], nvar, fb->width,
                                          fb->height, s->subpixel_bits, s->draw.cull, s->front_cw, s->perspective, t);
-            if (res != SR__SETUP_DEGENERATE && !have_fn) {
+            if (!have_fn && (res == SR__SETUP_OK || res == SR__SETUP_EMPTY || (res == SR__SETUP_CULLED && s->draw.probe))) {
                 fn = face_normal(eye[ia], eye[ib], eye[ic], s->front_cw);
                 have_fn = true;
             }

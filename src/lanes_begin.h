@@ -1,0 +1,110 @@
+/* lanes_begin.h: the vector operations of the lane templates for one width.
+ * The includer defines SR__LANES_W (4: SSE2, 8: AVX2), includes this, then
+ * its templates (shade_lanes.h is included here; raster_lanes.h, the
+ * vertex stage's lanes in vertex.c), then lanes_end.h. Every operation is
+ * one intrinsic with IEEE single-precision semantics (no FMA, no
+ * approximations), so each width computes the scalar code's exact bits. */
+#include "simd.h"
+#ifndef SOFTRAST_LANES_ONCE
+#define SOFTRAST_LANES_ONCE
+/* popcount of 4 bits without POPCNT (baseline x86-64) */
+static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
+/* lights beyond this many are broadcast per batch rather than per triangle */
+#define LANE_LIGHTS 4
+#endif
+
+#if SR__LANES_W == 4
+#define PL(name) name##_4
+#define PL_W 4
+#define PL_FN SR__INLINE
+#define PL_TARGET
+#define PL_V __m128
+#define PL_I __m128i
+#define PL_ADD _mm_add_ps
+#define PL_SUB _mm_sub_ps
+#define PL_MUL _mm_mul_ps
+#define PL_DIV _mm_div_ps
+#define PL_SQRT _mm_sqrt_ps
+#define PL_MIN _mm_min_ps
+#define PL_MAX _mm_max_ps
+#define PL_AND _mm_and_ps
+#define PL_ANDNOT _mm_andnot_ps
+#define PL_OR _mm_or_ps
+#define PL_XOR _mm_xor_ps
+#define PL_GT _mm_cmpgt_ps
+#define PL_LT _mm_cmplt_ps
+#define PL_GE _mm_cmpge_ps
+#define PL_EQ _mm_cmpeq_ps
+#define PL_SET1 _mm_set1_ps
+#define PL_ZERO _mm_setzero_ps
+#define PL_MOVEMASK _mm_movemask_ps
+#define PL_COUNT count4
+#define PL_LOADU _mm_loadu_ps
+#define PL_STOREU _mm_storeu_ps
+#define PL_ITOF _mm_cvtepi32_ps
+#define PL_FTOI _mm_cvttps_epi32
+#define PL_SET1I _mm_set1_epi32
+#define PL_SLLI _mm_slli_epi32
+#define PL_ORI _mm_or_si128
+#define PL_ANDI _mm_and_si128
+#define PL_F2I _mm_castps_si128
+#define PL_I2F _mm_castsi128_ps
+#define PL_ADDI _mm_add_epi32
+#define PL_LTI(a, b) _mm_cmpgt_epi32(b, a)
+#define PL_GTI _mm_cmpgt_epi32
+#define PL_SEL(m, a, b) _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b))
+#define PL_SUBI _mm_sub_epi32
+#define PL_ANDNOTI _mm_andnot_si128
+#define PL_LOADUI(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+#define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
+#define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
+#elif SR__LANES_W == 8
+#define PL(name) name##_8
+#define PL_W 8
+#define PL_TARGET __attribute__((target("avx2,popcnt")))
+#define PL_FN static inline __attribute__((always_inline, target("avx2,popcnt")))
+#define PL_V __m256
+#define PL_I __m256i
+#define PL_ADD _mm256_add_ps
+#define PL_SUB _mm256_sub_ps
+#define PL_MUL _mm256_mul_ps
+#define PL_DIV _mm256_div_ps
+#define PL_SQRT _mm256_sqrt_ps
+#define PL_MIN _mm256_min_ps
+#define PL_MAX _mm256_max_ps
+#define PL_AND _mm256_and_ps
+#define PL_ANDNOT _mm256_andnot_ps
+#define PL_OR _mm256_or_ps
+#define PL_XOR _mm256_xor_ps
+/* the ordered predicates: false on NaN, as cmpltps and friends */
+#define PL_GT(a, b) _mm256_cmp_ps(a, b, _CMP_GT_OQ)
+#define PL_LT(a, b) _mm256_cmp_ps(a, b, _CMP_LT_OQ)
+#define PL_GE(a, b) _mm256_cmp_ps(a, b, _CMP_GE_OQ)
+#define PL_EQ(a, b) _mm256_cmp_ps(a, b, _CMP_EQ_OQ)
+#define PL_SET1 _mm256_set1_ps
+#define PL_ZERO _mm256_setzero_ps
+#define PL_MOVEMASK _mm256_movemask_ps
+#define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m))) /* every AVX2 CPU has POPCNT */
+#define PL_LOADU _mm256_loadu_ps
+#define PL_STOREU _mm256_storeu_ps
+#define PL_ITOF _mm256_cvtepi32_ps
+#define PL_FTOI _mm256_cvttps_epi32
+#define PL_SET1I _mm256_set1_epi32
+#define PL_SLLI _mm256_slli_epi32
+#define PL_ORI _mm256_or_si256
+#define PL_ANDI _mm256_and_si256
+#define PL_F2I _mm256_castps_si256
+#define PL_I2F _mm256_castsi256_ps
+#define PL_ADDI _mm256_add_epi32
+#define PL_LTI(a, b) _mm256_cmpgt_epi32(b, a)
+#define PL_GTI _mm256_cmpgt_epi32
+#define PL_SEL(m, a, b) _mm256_blendv_ps(b, a, m) /* m: all-ones or all-zero lanes */
+#define PL_SUBI _mm256_sub_epi32
+#define PL_ANDNOTI _mm256_andnot_si256
+#define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+#define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
+#define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
+#else
+#error "SR__LANES_W must be 4 or 8"
+#endif
+#include "shade_lanes.h"
