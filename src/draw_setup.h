@@ -14,6 +14,7 @@ typedef struct sr__draw_setup {
     bool constant_color, perspective;
     bool face_lighting;         /* flat: light once per face (else once per draw) */
     int subpixel_bits;
+    sr_simd simd;               /* the context's resolved SIMD level */
     const sr_lighting_model *model_ptr;
     const void *params;
     sr_plan plan;

@@ -254,6 +254,7 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
     sh->pow_int = (m->shininess == floorf(m->shininess) && m->shininess <= 65536.0f) ? (int)m->shininess : -1;
     *out = s;
     /* the shader points into the setup itself */
+    out->simd = ctx->simd;
     out->shader.material = &out->material;
     out->shader.lights = out->lights;
     out->shader.light_index = out->light_index;

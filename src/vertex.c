@@ -10,6 +10,8 @@
  * 3x3) and are renormalised; a zero normal stays zero (lit by ambient only).
  */
 #include "vertex.h"
+#include "shade_inline.h"
+#include "simd.h"
 
 /* Orthonormal tangent for a unit normal (Duff et al. 2017, pbrt-v4
  * CoordinateSystem): defined for every n, no branch on a threshold. */
@@ -37,13 +39,14 @@ sr_vec3 sr__orthonormal_tangent(sr_vec3 n, sr_vec3 t)
  * triangles counted in triangles_rejected. */
 static bool coord_ok(float v) { return fabsf(v) <= 18446744073709551616.0f; }
 
-void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out, uint8_t *valid,
-                    sr__counters *c, uint64_t *lit)
+/* One vertex, every plan. */
+static void vertex_one(const sr__draw_setup *s, int i, sr__vtx *out, sr_vec3 *eye_out, uint8_t *valid,
+                       sr__counters *c, uint64_t *lit)
 {
     const sr_mesh *m = s->mesh;
     const sr_plan *pl = &s->plan;
     bool want_tangent = s->shader.need_tangent;
-    for (int i = begin; i < end; i++) {
+    {
         sr_vec4 e4 = sr_mat4_mul_vec4(s->modelview, sr_v4_from3(m->positions[i], 1.0f));
         sr_vec3 eye = sr_v3(e4.x, e4.y, e4.z);
         if (e4.w != 1.0f && e4.w != 0.0f) eye = sr_vec3_scale(eye, 1.0f / e4.w);
@@ -53,7 +56,7 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
         eye_out[i] = eye;
         valid[i] = coord_ok(eye.x) && coord_ok(eye.y) && coord_ok(eye.z) && coord_ok(clip.x) && coord_ok(clip.y) &&
                    coord_ok(clip.z) && coord_ok(clip.w);
-        if (!valid[i]) continue;
+        if (!valid[i]) return;
         sr_vec3 n = sr_v3(0, 0, 0), t = sr_v3(0, 0, 0), b = sr_v3(0, 0, 0);
         float handed = 1.0f;
         if (m->normals && (pl->vertex_lighting || pl->off_normal >= 0)) {
@@ -108,4 +111,41 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
             v->var[pl->off_uv + 1] = uv.y;
         }
     }
+}
+
+#ifdef SR__SIMD
+#define SR__LANES_W 4
+#include "lanes_begin.h"
+#include "vertex_lanes.h"
+#include "lanes_end.h"
+#undef vertex_lanes
+#ifdef SR__AVX2
+#define SR__LANES_W 8
+#include "lanes_begin.h"
+#include "vertex_lanes.h"
+#include "lanes_end.h"
+#undef vertex_lanes
+#endif
+#endif
+
+void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out, uint8_t *valid,
+                    sr__counters *c, uint64_t *lit)
+{
+    int i = begin;
+#ifdef SR__SIMD
+    /* the lanes model the common Gouraud plan: GL terms, the lit colour as
+     * the only varying, normals given */
+    const sr_plan *pl = &s->plan;
+    if (s->simd >= SR_SIMD_SSE2 && pl->vertex_lighting && pl->off_color >= 0 && pl->off_normal < 0 &&
+        pl->off_position < 0 && pl->off_tangent < 0 && pl->off_uv < 0 && !s->shader.need_tangent &&
+        !s->shader.model && s->mesh->normals) {
+#ifdef SR__AVX2
+        if (s->simd >= SR_SIMD_AVX2)
+            i = vertex_lanes_8(s, begin, end, out, eye_out, valid, c, lit);
+        else
+#endif
+            i = vertex_lanes_4(s, begin, end, out, eye_out, valid, c, lit);
+    }
+#endif
+    for (; i < end; i++) vertex_one(s, i, out, eye_out, valid, c, lit);
 }

@@ -12,6 +12,7 @@
  * 8-bit rounding, which would hide a one-ulp difference. The counters of
  * every level must equal the scalar level's (test_effects checks those
  * against derived counts). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -294,11 +295,106 @@ static void test_scenes_have_highlights(void **state)
     assert_true(differ > 200);
 }
 
+
+/* The Gouraud vertex lanes (vertex_lanes.h): the vertices lit 8 or 4 at a
+ * time give the scalar vertex stage's bytes (SR_SIMD_NONE is the reference:
+ * the image, the float colours, every counter) over the light sets, the
+ * shininess kinds, both viewers, clamped and unclamped vertex colours, a
+ * projective model matrix (the lanes hand such groups back to the scalar
+ * code) and a mesh with unusable positions (NaN, 1e30) among usable ones.
+ * Vertex counts (345 and 60) are not multiples of 8: the tails run too. */
+static void render_gouraud(fixture *f, sr_context *ctx, const config *c, bool clamp, bool projective,
+                           const sr_mesh *rnd, sr_framebuffer *fb, sr_stats *total)
+{
+    sr_light lights[6];
+    int n = lights_for(c->lights, lights);
+    sr_scene scene = {.view = sr_mat4_look_at(sr_v3(0, 0.2f, 0.4f), sr_v3(0, 0, -2.5f), sr_v3(0, 1, 0)),
+                      .projection = sr_mat4_perspective(1.1f, (float)W / H, 0.5f, 10),
+                      .global_ambient = {0.05f, 0.05f, 0.05f},
+                      .lights = lights,
+                      .light_count = n,
+                      .local_viewer = c->local_viewer};
+    sr_material m = {.ambient = {0.8f, 0.3f, 0.2f}, .diffuse = {0.8f, 0.3f, 0.2f}, .specular = {0.5f, 0.5f, 0.5f},
+                     .shininess = c->spec == 1 ? 7.3f : 32};
+    if (c->spec == 2) m.specular = sr_v3(0, 0, 0);
+    sr_mat4 model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.2f, -0.1f, -2.6f)), sr_mat4_rotate_y(0.4f));
+    if (projective) model.m[3] = 0.05f; /* w = 1 + 0.05 x */
+    sr_draw_desc d = {.mesh = f->sphere, .material = &m, .shading = SR_SHADING_GOURAUD, .model = model,
+                      .clamp_vertex_colors = clamp, .cull = SR_CULL_BACK};
+    sr_framebuffer_clear(fb, sr_v3(0.1f, 0.2f, 0.3f));
+    memset(total, 0, sizeof *total);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 1) {
+            d.mesh = rnd;
+            d.model = sr_mat4_identity();
+            d.cull = SR_CULL_NONE;
+        }
+        sr_stats st;
+        assert_int_equal(sr_draw(ctx, fb, &scene, &d, &st), SR_OK);
+        total->vertices_lit += st.vertices_lit;
+        total->triangles_rejected += st.triangles_rejected;
+        total->fragments_passed += st.fragments_passed;
+        total->specular_evals += st.specular_evals;
+        total->attenuation_evals += st.attenuation_evals;
+        total->spot_tests += st.spot_tests;
+        for (int k = 0; k < SR_LIGHT_KIND_COUNT; k++) total->light_evals[k] += st.light_evals[k];
+    }
+}
+
+static void test_gouraud_vertex_lanes(void **state)
+{
+    fixture *f = *state;
+    sr_vec3 pos[NR];
+    memcpy(pos, f->pos, sizeof pos);
+    pos[7] = sr_v3(NAN, 0, -2);
+    pos[20] = sr_v3(1e30f, 0, -2);
+    sr_mesh rnd = ts_mesh(NR, pos, f->nrm, NULL, NR / 3, f->idx);
+    int failures = 0, scenes = 0;
+    for (int lights = 0; lights < L_COUNT; lights++)
+        for (int spec = 0; spec < 3; spec++)
+            for (int lv = 0; lv < 2; lv++)
+                for (int clamp = 0; clamp < 2; clamp++)
+                    for (int projective = 0; projective < 2; projective++) {
+                        if (projective && (spec != 0 || clamp)) continue;
+                        config c = {.lights = lights, .spec = spec, .local_viewer = lv};
+                        sr_stats ref[2], st[2];
+                        for (int lvl = SR_SIMD_NONE; lvl <= SR_SIMD_AVX2; lvl++) {
+                            if (!f->level[lvl]) continue;
+                            for (int k = 0; k < 2; k++)
+                                render_gouraud(f, f->level[lvl], &c, clamp, projective, &rnd, f->lfb[lvl][k], &st[k]);
+                            if (lvl == SR_SIMD_NONE) {
+                                ref[0] = st[0], ref[1] = st[1];
+                                /* the scenes light something and reject the two bad vertices' triangles */
+                                assert_true(st[0].fragments_passed > 2000);
+                                assert_true(st[0].vertices_lit > 300);
+                                assert_true(st[0].triangles_rejected == 2);
+                                continue;
+                            }
+                            int b = 0;
+                            if (!same(f->lfb[lvl][0], f->lfb[SR_SIMD_NONE][0])) b |= 1;
+                            if (memcmp(f->lfb[lvl][1]->color, f->lfb[SR_SIMD_NONE][1]->color,
+                                       (size_t)W * H * 3 * sizeof(float)) != 0)
+                                b |= 2;
+                            if (memcmp(&st[0], &ref[0], sizeof st[0]) != 0 || memcmp(&st[1], &ref[1], sizeof st[1]) != 0)
+                                b |= 4;
+                            if (b)
+                                print_message("gouraud mismatch %#x at SIMD level %d: lights %d spec %d local %d clamp %d "
+                                              "projective %d\n",
+                                              (unsigned)b, lvl, lights, spec, lv, clamp, projective);
+                            failures += b != 0;
+                        }
+                        scenes++;
+                    }
+    print_message("%d Gouraud scenes, %d mismatches\n", scenes, failures);
+    assert_int_equal(failures, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_phong_specialised_equals_general),
         cmocka_unit_test(test_scenes_have_highlights),
+        cmocka_unit_test(test_gouraud_vertex_lanes),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

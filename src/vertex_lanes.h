@@ -1,0 +1,101 @@
+/* vertex_lanes.h: Gouraud vertices lit with the built-in GL terms, PL_W at
+ * a time (vertex.c includes it between lanes_begin.h and lanes_end.h once
+ * per width). Each lane runs vertex_one's expressions in the same order:
+ * sr_mat4_mul_vec4's sums left to right, the normal matrix, the guarded
+ * normalisation, shade_lanes.h's lighting (sr__shade_impl's bits), the
+ * optional clamp. A group with a vertex the lanes do not model (a
+ * projective model-view, a position beyond the usable range) goes back to
+ * vertex_one, so every vertex gets the scalar path's bytes:
+ * tests/test_raster.c compares the images of every SIMD level. */
+#define vertex_lanes PL(vertex_lanes)
+
+/* Vertices [begin, end) for a plan whose only varying is the lit colour;
+ * returns the first vertex not done (fewer than PL_W remain). */
+PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out,
+                                  uint8_t *valid, sr__counters *c, uint64_t *lit)
+{
+    const sr_mesh *m = s->mesh;
+    const sr__shader *sh = &s->shader;
+    const float *mv = s->modelview.m, *pj = s->projection.m, *nm = s->normal_matrix.m;
+    const int oc = s->plan.off_color;
+    lane_light cache[LANE_LIGHTS];
+    for (int l = 0; l < sh->light_count && l < LANE_LIGHTS; l++) lane_light_load(&cache[l], &sh->lights[l]);
+    const PL_V one = PL_SET1(1.0f), zero = PL_ZERO();
+    const PL_V limit = PL_SET1(18446744073709551616.0f), magnitude = PL_I2F(PL_SET1I(0x7fffffff));
+    const v3q view_inf = {zero, zero, one};
+    int i = begin;
+    for (; i + PL_W <= end; i += PL_W) {
+        float px[PL_W], py[PL_W], pz[PL_W], nx[PL_W], ny[PL_W], nz[PL_W];
+        for (int k = 0; k < PL_W; k++) {
+            px[k] = m->positions[i + k].x, py[k] = m->positions[i + k].y, pz[k] = m->positions[i + k].z;
+            nx[k] = m->normals[i + k].x, ny[k] = m->normals[i + k].y, nz[k] = m->normals[i + k].z;
+        }
+        const PL_V x = PL_LOADU(px), y = PL_LOADU(py), z = PL_LOADU(pz);
+#define ROW4(M, r, a, b, cc, w)                                                                                    \
+    PL_ADD(PL_ADD(PL_ADD(PL_MUL(PL_SET1(M[r]), a), PL_MUL(PL_SET1(M[4 + r]), b)), PL_MUL(PL_SET1(M[8 + r]), cc)), \
+           PL_MUL(PL_SET1(M[12 + r]), w))
+        const PL_V ew = ROW4(mv, 3, x, y, z, one);
+        /* a projective model-view divides by w: vertex_one's business */
+        if (PL_MOVEMASK(PL_EQ(ew, one)) != PL_ALL) goto scalar;
+        const v3q E = {ROW4(mv, 0, x, y, z, one), ROW4(mv, 1, x, y, z, one), ROW4(mv, 2, x, y, z, one)};
+        const PL_V cx = ROW4(pj, 0, E.x, E.y, E.z, one), cy = ROW4(pj, 1, E.x, E.y, E.z, one);
+        const PL_V cz = ROW4(pj, 2, E.x, E.y, E.z, one), cw = ROW4(pj, 3, E.x, E.y, E.z, one);
+#undef ROW4
+        /* coord_ok on the seven coordinates (false for NaN) */
+        PL_V ok = PL_GE(limit, PL_AND(E.x, magnitude));
+        ok = PL_AND(ok, PL_GE(limit, PL_AND(E.y, magnitude)));
+        ok = PL_AND(ok, PL_GE(limit, PL_AND(E.z, magnitude)));
+        ok = PL_AND(ok, PL_GE(limit, PL_AND(cx, magnitude)));
+        ok = PL_AND(ok, PL_GE(limit, PL_AND(cy, magnitude)));
+        ok = PL_AND(ok, PL_GE(limit, PL_AND(cz, magnitude)));
+        ok = PL_AND(ok, PL_GE(limit, PL_AND(cw, magnitude)));
+        if (PL_MOVEMASK(ok) != PL_ALL) goto scalar;
+        {
+            const PL_V ux = PL_LOADU(nx), uy = PL_LOADU(ny), uz = PL_LOADU(nz);
+            v3q N = {PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[0]), ux), PL_MUL(PL_SET1(nm[3]), uy)), PL_MUL(PL_SET1(nm[6]), uz)),
+                     PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[1]), ux), PL_MUL(PL_SET1(nm[4]), uy)), PL_MUL(PL_SET1(nm[7]), uz)),
+                     PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[2]), ux), PL_MUL(PL_SET1(nm[5]), uy)), PL_MUL(PL_SET1(nm[8]), uz))};
+            /* sr_vec3_normalize: zero where v.v <= 1e-30 (or NaN) */
+            const PL_V d = v3q_dot(N, N);
+            N = v3q_and(v3q_scale(N, PL_DIV(one, PL_SQRT(d))), PL_GT(d, PL_SET1(1e-30f)));
+            v3q V = view_inf;
+            if (sh->local_viewer) {
+                const PL_V minus0 = PL_SET1(-0.0f);
+                const v3q toward = {PL_XOR(E.x, minus0), PL_XOR(E.y, minus0), PL_XOR(E.z, minus0)};
+                PL_V vok;
+                V = v3q_normalize(toward, view_inf, &vok);
+            }
+            v3q col = v3q_set(sh->base);
+            for (int l = 0; l < sh->light_count; l++) {
+                lane_light tmp;
+                const lane_light *ll = cache + l;
+                if (l >= LANE_LIGHTS) {
+                    lane_light_load(&tmp, &sh->lights[l]);
+                    ll = &tmp;
+                }
+                col = v3q_add(col, lanes_light(sh, &sh->lights[l], ll, N, E, V, PL_ALL, PL_W, c));
+            }
+            if (s->draw.clamp_vertex_colors)
+                col = (v3q){PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),
+                            PL_MIN(PL_MAX(col.z, zero), one)};
+            float o[10][PL_W];
+            PL_STOREU(o[0], cx), PL_STOREU(o[1], cy), PL_STOREU(o[2], cz), PL_STOREU(o[3], cw);
+            PL_STOREU(o[4], E.x), PL_STOREU(o[5], E.y), PL_STOREU(o[6], E.z);
+            PL_STOREU(o[7], col.x), PL_STOREU(o[8], col.y), PL_STOREU(o[9], col.z);
+            for (int k = 0; k < PL_W; k++) {
+                sr__vtx *v = &out[i + k];
+                v->clip = sr_v4(o[0][k], o[1][k], o[2][k], o[3][k]);
+                eye_out[i + k] = sr_v3(o[4][k], o[5][k], o[6][k]);
+                valid[i + k] = 1;
+                v->var[oc] = o[7][k];
+                v->var[oc + 1] = o[8][k];
+                v->var[oc + 2] = o[9][k];
+            }
+            *lit += PL_W;
+            continue;
+        }
+    scalar:
+        for (int k = 0; k < PL_W; k++) vertex_one(s, i + k, out, eye_out, valid, c, lit);
+    }
+    return i;
+}
