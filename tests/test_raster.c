@@ -409,6 +409,116 @@ static void test_thread_count_invariance(void **state)
     free(ref);
 }
 
+static void probe_ignore(void *user, const sr_probe_hit *hit)
+{
+    (void)user;
+    (void)hit;
+}
+
+/* sr_draw_desc.clear: the draw clears each tile just before drawing it; the
+ * bytes (colour, depth, float colour) must be those of sr_framebuffer_clear
+ * followed by the same draw without the flag, for every thread count and
+ * SIMD level, on a framebuffer whose width is not a multiple of 8 (groups
+ * cut at the right edge) with triangles large enough for the row-span path
+ * and small ones for the group walk; over a dirty framebuffer, so a pixel
+ * the clear missed would show. Also: a draw with no triangles still
+ * clears; a probe draw clears only the probe pixel; a failing draw clears
+ * nothing. */
+static void test_draw_clear(void **state)
+{
+    (void)state;
+    enum { W = 203, H = 150, N = 66 };
+    sr_vec3 pos[N];
+    sr_vec4 col[N];
+    uint32_t idx[3 * (N - 3)];
+    unsigned seed = 777;
+    for (int i = 0; i < N; i++) {
+        float r[3];
+        for (int k = 0; k < 3; k++) {
+            seed = seed * 1103515245u + 12345u;
+            r[k] = (float)(seed >> 8) / 16777216.0f;
+        }
+        /* every sixth vertex far out: triangles several framebuffers wide */
+        float spread = i % 6 == 0 ? 6.0f : 1.2f;
+        pos[i] = sr_v3((r[0] * 2 - 1) * spread, (r[1] * 2 - 1) * spread, r[2] * 0.9f);
+        col[i] = sr_v4(r[0], r[1], r[2], 1);
+    }
+    for (int i = 0; i < N - 3; i++) {
+        idx[3 * i] = (uint32_t)i;
+        idx[3 * i + 1] = (uint32_t)(i + 1);
+        idx[3 * i + 2] = (uint32_t)(i + 3);
+    }
+    sr_mesh m = ts_mesh(N, pos, NULL, col, N - 3, idx);
+    sr_mesh empty = ts_mesh(N, pos, NULL, col, 0, idx);
+    sr_scene scene = {0};
+    const sr_vec3 clear = sr_v3(0.25f, 0.5f, 0.75f);
+    const int counts[4] = {1, 2, 3, 8};
+    int compared = 0;
+    for (int k = 0; k < 4; k++)
+        for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX2; lv++)
+            for (int fl = 0; fl < 2; fl++)
+                for (int e = 0; e < 2; e++) {
+                    sr_context *ctx = NULL;
+                    assert_int_equal(sr_context_create(&(sr_context_desc){.threads = counts[k], .simd = (sr_simd)lv}, &ctx),
+                                     SR_OK);
+                    if ((int)sr_context_simd(ctx) != lv) {
+                        sr_context_destroy(ctx);
+                        continue;
+                    }
+                    sr_framebuffer *a = NULL, *b = NULL;
+                    const sr_framebuffer_desc fd = {.width = W, .height = H, .float_color = fl};
+                    assert_int_equal(sr_framebuffer_create(ctx, &fd, &a), SR_OK);
+                    assert_int_equal(sr_framebuffer_create(ctx, &fd, &b), SR_OK);
+                    /* dirty: a pixel the clear misses keeps these bytes */
+                    memset(a->rgba8, 0x5a, (size_t)W * H * 4);
+                    for (int i = 0; i < W * H; i++) a->depth[i] = 0.75f;
+                    if (fl)
+                        for (int i = 0; i < W * H * 3; i++) a->color[i] = -3.0f;
+                    sr_draw_desc d = {.mesh = e ? &empty : &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE};
+                    sr_framebuffer_clear(b, clear);
+                    assert_int_equal(sr_draw(ctx, b, &scene, &d, NULL), SR_OK);
+                    d.clear = true;
+                    d.clear_color = clear;
+                    assert_int_equal(sr_draw(ctx, a, &scene, &d, NULL), SR_OK);
+                    assert_memory_equal(a->rgba8, b->rgba8, (size_t)W * H * 4);
+                    assert_memory_equal(a->depth, b->depth, (size_t)W * H * sizeof(float));
+                    if (fl) assert_memory_equal(a->color, b->color, (size_t)W * H * 3 * sizeof(float));
+                    if (!e) assert_true(ts_count_not(a, 64, 128, 191) > 5000); /* the draw drew */
+                    compared++;
+                    sr_framebuffer_destroy(a);
+                    sr_framebuffer_destroy(b);
+                    sr_context_destroy(ctx);
+                }
+    assert_true(compared >= 16);
+    /* probe: the probe pixel is cleared and drawn, nothing else changes */
+    sr_context *ctx = ts_context();
+    sr_framebuffer *a = ts_fb(ctx, W, H), *b = ts_fb(ctx, W, H);
+    memset(a->rgba8, 0x5a, (size_t)W * H * 4);
+    sr_framebuffer_clear(b, clear);
+    sr_draw_desc d = {.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE};
+    assert_int_equal(sr_draw(ctx, b, &scene, &d, NULL), SR_OK);
+    sr_probe pr = {.x = W / 2, .y = H / 2, .hit = probe_ignore};
+    d.probe = &pr;
+    d.clear = true;
+    d.clear_color = clear;
+    assert_int_equal(sr_draw(ctx, a, &scene, &d, NULL), SR_OK);
+    for (int i = 0; i < W * H; i++) {
+        if (i == (H / 2) * W + W / 2)
+            assert_memory_equal(a->rgba8 + 4 * i, b->rgba8 + 4 * i, 4);
+        else
+            assert_true(a->rgba8[4 * i] == 0x5a && a->rgba8[4 * i + 3] == 0x5a);
+    }
+    /* a failing draw (no mesh) clears nothing */
+    memset(a->rgba8, 0x5a, (size_t)W * H * 4);
+    d.probe = NULL;
+    d.mesh = NULL;
+    assert_int_equal(sr_draw(ctx, a, &scene, &d, NULL), SR_ERR_NULL);
+    for (int i = 0; i < W * H * 4; i++) assert_int_equal(a->rgba8[i], 0x5a);
+    sr_framebuffer_destroy(a);
+    sr_framebuffer_destroy(b);
+    sr_context_destroy(ctx);
+}
+
 /* The specialised variants (4-wide SIMD span loop where the CPU has it)
  * against the general variant (scalar, decisions at run time): the same
  * colour and depth bytes for random overlapping triangles, in every depth
@@ -498,6 +608,7 @@ int main(void)
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_perspective_correct_interpolation),
         cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_draw_clear),
         cmocka_unit_test(test_specialised_equals_general),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
