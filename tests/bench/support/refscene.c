@@ -58,9 +58,16 @@ sr_mat4 rs_model(int frame)
 sr_result rs_frame(sr_context *ctx, sr_framebuffer *fb, rs_scene *s, int frame, sr_stats *stats)
 {
     /* the clear is the draw's own first step (sr_draw_desc.clear), done
-     * tile by tile in cache: the bytes of sr_framebuffer_clear + sr_draw */
-    s->draw.clear = true;
-    s->draw.clear_color = sr_v3(0.0f, 0.0f, 0.0f);
+     * tile by tile in cache: the bytes of sr_framebuffer_clear + sr_draw;
+     * SOFTRAST_BENCH_SEPARATE_CLEAR=1 times the two calls instead */
+    const char *sep = getenv("SOFTRAST_BENCH_SEPARATE_CLEAR");
+    if (sep && sep[0] == '1') {
+        sr_framebuffer_clear(fb, sr_v3(0.0f, 0.0f, 0.0f));
+        s->draw.clear = false;
+    } else {
+        s->draw.clear = true;
+        s->draw.clear_color = sr_v3(0.0f, 0.0f, 0.0f);
+    }
     s->draw.model = rs_model(frame);
     return sr_draw(ctx, fb, &s->scene, &s->draw, stats);
 }
