@@ -16,9 +16,9 @@ struct sr_threadpool {
     pthread_t *workers;
     pthread_mutex_t lock;
     pthread_cond_t wake, done;
-    unsigned generation;      /* bumped per job */
-    int busy;                 /* workers still inside the current job */
-    int quit;
+    atomic_uint generation;   /* bumped per job (under the lock) */
+    atomic_int busy;          /* workers still inside the current job */
+    atomic_int quit;
     sr__job_fn fn;
     void *arg;
     int count;
@@ -34,21 +34,42 @@ static void run_indices(struct sr_threadpool *p)
     }
 }
 
+/* A draw hands out three jobs within a millisecond (vertices, triangles,
+ * tiles): a thread that has just finished one spins a little before it
+ * sleeps, because waking a sleeping thread costs tens of microseconds (far
+ * more on a virtual machine, where the idle vCPU itself sleeps). Between
+ * frames the spin runs out and the threads block. SPIN_LIMIT pauses are
+ * ~0.4 ms on the machine of docs/performance.md (a pause is ~20 ns there),
+ * longer than the serial binning between the triangle and tile jobs. */
+#define SPIN_LIMIT 20000
+
+static inline void cpu_relax(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
 static void *worker_main(void *arg)
 {
     struct sr_threadpool *p = arg;
     unsigned seen = 0;
-    pthread_mutex_lock(&p->lock);
     for (;;) {
-        while (!p->quit && p->generation == seen) pthread_cond_wait(&p->wake, &p->lock);
-        if (p->quit) break;
-        seen = p->generation;
+        for (int spin = 0; spin < SPIN_LIMIT && atomic_load(&p->generation) == seen && !atomic_load(&p->quit); spin++)
+            cpu_relax();
+        pthread_mutex_lock(&p->lock);
+        while (!atomic_load(&p->quit) && atomic_load(&p->generation) == seen) pthread_cond_wait(&p->wake, &p->lock);
+        if (atomic_load(&p->quit)) {
+            pthread_mutex_unlock(&p->lock);
+            break;
+        }
+        seen = atomic_load(&p->generation);
         pthread_mutex_unlock(&p->lock);
         run_indices(p);
         pthread_mutex_lock(&p->lock);
-        if (--p->busy == 0) pthread_cond_signal(&p->done);
+        if (atomic_fetch_sub(&p->busy, 1) == 1) pthread_cond_signal(&p->done);
+        pthread_mutex_unlock(&p->lock);
     }
-    pthread_mutex_unlock(&p->lock);
     return NULL;
 }
 
@@ -57,7 +78,7 @@ void sr__threadpool_destroy(sr_context *ctx)
     struct sr_threadpool *p = ctx->pool;
     if (!p) return;
     pthread_mutex_lock(&p->lock);
-    p->quit = 1;
+    atomic_store(&p->quit, 1);
     pthread_cond_broadcast(&p->wake);
     pthread_mutex_unlock(&p->lock);
     for (int i = 0; i < p->worker_count; i++) pthread_join(p->workers[i], NULL);
@@ -112,13 +133,14 @@ sr_result sr__parallel_for(sr_context *ctx, int count, sr__job_fn fn, void *arg)
     p->arg = arg;
     p->count = count;
     atomic_store(&p->next, 0);
-    p->busy = p->worker_count;
-    p->generation++;
+    atomic_store(&p->busy, p->worker_count);
+    atomic_fetch_add(&p->generation, 1);
     pthread_cond_broadcast(&p->wake);
     pthread_mutex_unlock(&p->lock);
     run_indices(p);
+    for (int spin = 0; spin < SPIN_LIMIT && atomic_load(&p->busy) > 0; spin++) cpu_relax();
     pthread_mutex_lock(&p->lock);
-    while (p->busy > 0) pthread_cond_wait(&p->done, &p->lock);
+    while (atomic_load(&p->busy) > 0) pthread_cond_wait(&p->done, &p->lock);
     pthread_mutex_unlock(&p->lock);
     return SR_OK;
 }
