@@ -41,9 +41,9 @@ PL_FN PL_I lanes_unorm8(PL_V c)
  * path's (E_i >= 0 for all i) without a per-row span search. Lanes outside
  * the triangle's bounding box are never inside its edges (the box holds
  * every covered pixel centre), so no column mask is needed as long as the
- * rectangle's sides are the box's, multiples of PL_W, or the framebuffer's
- * right edge (where the group is cut to the row). Larger triangles, and
- * rectangles cut elsewhere, take row_span's exact spans. */
+ * rectangle's sides are the box's or multiples of PL_W. Larger triangles,
+ * rectangles cut elsewhere, and groups that would stick out of the
+ * framebuffer's row take row_span's exact spans. */
 typedef struct cover {
     PL_I row[3];       /* E_i at the lanes of the current row's first group */
     PL_I gstep[3];     /* PL_W A_i */
@@ -67,6 +67,9 @@ PL_TARGET static bool cover_init(cover *cv, const sr__tri *t, int x0, int y0, in
     if ((x0 != t->x0 && (x0 & (PL_W - 1))) || (x1 != t->x1 && ((x1 + 1) & (PL_W - 1)) && x1 != width - 1))
         return false;
     const int gx0 = x0 & ~(PL_W - 1), groups = (x1 - gx0) / PL_W + 1;
+    /* a group sticking out of the row (the framebuffer's right edge, when
+     * its width is no multiple of PL_W) goes through copies: the span path */
+    if (gx0 + groups * PL_W > width) return false;
     const int64_t xs[2] = {gx0, (int64_t)gx0 + (int64_t)(groups + 1) * PL_W - 1}, ys[2] = {y0, (int64_t)y1 + 1};
     for (int e = 0; e < 3; e++) {
         const int64_t A = t->A[e], B = t->B[e], C = t->C[e];
@@ -193,8 +196,6 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
     uint64_t passed = 0, tested = 0;
     cover cv;
     if (cover_init(&cv, tri, x0, y0, x1, y1, fb->width)) {
-        /* groups [0, full) lie inside the row; a last one may stick out */
-        const int full = (fb->width - cv.gx0) / PL_W < cv.groups ? (fb->width - cv.gx0) / PL_W : cv.groups;
         const PL_V cx0 = PL_ADD(PL_SET1((float)cv.gx0), centre);
         for (int y = y0; y <= y1; y++) {
             color_row(&k, tri, y);
@@ -213,9 +214,7 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
                 const int m = PL_MOVEMASK(PL_I2F(in));
                 if (m) {
                     tested += PL_COUNT(m);
-                    passed += g < full ? color_group(&k, dp, cp, cx, PL_I2F(in), F)
-                                       : color_group_edge(&k, dp, cp, fb->width - (cv.gx0 + g * PL_W), cx,
-                                                          PL_I2F(in), F);
+                    passed += color_group(&k, dp, cp, cx, PL_I2F(in), F);
                 }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
                 e1 = PL_ADDI(e1, cv.gstep[1]);
@@ -444,9 +443,9 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
                 const int m = PL_MOVEMASK(PL_I2F(in));
                 if (m) {
                     tested += PL_COUNT(m);
-                    const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
-                    passed += phong_group(rs, &pt, &q, dp, n, cx, zr, zx, PL_I2F(in), x, y, always, lequal, dwrite,
-                                          c, F);
+                    /* cover_init: no group of the walk sticks out of the row */
+                    passed += phong_group(rs, &pt, &q, dp, PL_W, cx, zr, zx, PL_I2F(in), x, y, always, lequal,
+                                          dwrite, c, F);
                 }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
                 e1 = PL_ADDI(e1, cv.gstep[1]);
