@@ -72,7 +72,11 @@ static sr_simd best_simd(void)
 {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SR_NO_SIMD)
     __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") ? SR_SIMD_AVX2 : SR_SIMD_SSE2;
+    /* the 8-lane code also uses BMI2 and POPCNT, which every AVX2 CPU has;
+     * checked anyway */
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt")
+               ? SR_SIMD_AVX2
+               : SR_SIMD_SSE2;
 #else
     return SR_SIMD_NONE;
 #endif

@@ -61,8 +61,8 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #elif SR__LANES_W == 8
 #define PL(name) name##_8
 #define PL_W 8
-#define PL_TARGET __attribute__((target("avx2,popcnt")))
-#define PL_FN static inline __attribute__((always_inline, target("avx2,popcnt")))
+#define PL_TARGET __attribute__((target("avx2,bmi2,popcnt")))
+#define PL_FN static inline __attribute__((always_inline, target("avx2,bmi2,popcnt")))
 #define PL_V __m256
 #define PL_I __m256i
 #define PL_ADD _mm256_add_ps

@@ -375,14 +375,22 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phon
         PL_STOREUI(q->x + q->n, PL_ADDI(PL_SET1I(x), PL_IOTA));
         q->n += PL_W;
     } else {
+#if PL_W == 8
+        /* compress the passing lanes' x to the front: the lane numbers of
+         * the set bits, by pext over a byte per lane, then one permute
+         * (the stores past them land in the queue's spare half) */
+        const uint64_t spread = _pdep_u64((unsigned)mask, 0x0101010101010101ull) * 0xffu;
+        const uint64_t order = _pext_u64(0x0706050403020100ull, spread);
+        const __m256i idx = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128((long long)order));
+        PL_STOREUI(q->x + q->n, _mm256_permutevar8x32_epi32(PL_ADDI(PL_SET1I(x), PL_IOTA), idx));
+        q->n += (int)PL_COUNT(mask);
+#else
         int qn = q->n;
 #define APPEND(i) q->x[qn] = x + (i), qn += mask >> (i) & 1
         APPEND(0), APPEND(1), APPEND(2), APPEND(3);
-#if PL_W == 8
-        APPEND(4), APPEND(5), APPEND(6), APPEND(7);
-#endif
 #undef APPEND
         q->n = qn;
+#endif
     }
     if (q->n >= PL_W) {
         phong_batch(rs, pt, q->x, q->y, PL_ALL, c, F);

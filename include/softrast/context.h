@@ -30,7 +30,7 @@ typedef enum sr_simd {
     SR_SIMD_AUTO = 0,   /* default: the best the CPU has */
     SR_SIMD_NONE,       /* scalar loops only */
     SR_SIMD_SSE2,       /* at most 4 lanes (SSE2, the x86-64 baseline) */
-    SR_SIMD_AVX2        /* at most 8 lanes (AVX2, when the CPU has it) */
+    SR_SIMD_AVX2        /* at most 8 lanes (AVX2 with BMI2 and POPCNT, when the CPU has them) */
 } sr_simd;
 
 typedef struct sr_context_desc {
