@@ -2,12 +2,12 @@
  *
  *   resolve + plan (plan.c) -> vertex stage (vertex.c) -> per triangle:
  *   reject bad input, trivially reject or clip (clip.c), set up (setup.c),
- *   flat colour -> coverage per tile (raster.c) -> statistics.
+ *   flat colour -> coverage per strip (raster.c) -> statistics.
  *
  * Working memory lives in the context's scratch slots and is reused from
- * draw to draw. With more than one thread, triangles are binned into fixed
- * 64x64 tiles in submission order and each tile is rasterised by one
- * worker; since every pixel's value is a pure function of the triangles
+ * draw to draw. With more than one thread (or when the draw clears),
+ * triangles are binned into strips of whole rows in submission order and
+ * each strip is rasterised by one worker; since every pixel's value is a pure function of the triangles
  * covering it in order, the bytes equal the single-threaded ones.
  */
 #include <string.h>
@@ -42,7 +42,7 @@ typedef struct tile_job {
     const uint32_t *bin_start;  /* tile t's triangles: bins[bin_start[t] .. bin_start[t+1]) */
     const uint32_t *bins;
     sr__raster_counts *counts;  /* one per tile */
-    int tiles_x, tile;          /* tiles per row, tile side in pixels */
+    int rows;                   /* strip height in pixels */
     bool clear;                 /* clear each tile first (sr_draw_desc.clear) */
     sr_vec3 clear_color;
 } tile_job;
@@ -50,10 +50,8 @@ typedef struct tile_job {
 static void run_tile(void *arg, int t)
 {
     tile_job *j = arg;
-    int tx = t % j->tiles_x, ty = t / j->tiles_x;
-    int x0 = tx * j->tile, y0 = ty * j->tile;
-    int x1 = x0 + j->tile - 1, y1 = y0 + j->tile - 1;
-    if (x1 > j->rs->fb->width - 1) x1 = j->rs->fb->width - 1;
+    int x0 = 0, x1 = j->rs->fb->width - 1;
+    int y0 = t * j->rows, y1 = y0 + j->rows - 1;
     if (y1 > j->rs->fb->height - 1) y1 = j->rs->fb->height - 1;
     /* the lines written here stay in cache for the triangles below */
     if (j->clear) sr__framebuffer_clear_rect(j->rs->fb, j->clear_color, x0, y0, x1, y1);
@@ -392,18 +390,18 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     rs.nvar = nvar;
     sr__raster_counts total;
     memset(&total, 0, sizeof total);
-    /* Tiles: big enough that few triangles straddle two (each straddle
-     * costs a second set-up of its rows), small enough that a tile's
-     * colour and depth (256^2: 512 KB) stay in cache between its clear and
-     * its triangles, and at least 8 per thread so the dynamic hand-out
-     * balances. Any size gives the same bytes. */
-    int tile = SR__TILE_MAX;
-    while (tile > SR__TILE_SIZE &&
-           ((fb->width + tile - 1) / tile) * ((fb->height + tile - 1) / tile) < 8 * ctx->threads)
-        tile /= 2;
-    int tiles_x = (fb->width + tile - 1) / tile;
-    int tiles_y = (fb->height + tile - 1) / tile;
-    int ntiles = tiles_x * tiles_y;
+    /* Tiles are strips of whole rows: each is one contiguous run of memory
+     * (its clear is one memset, no cache line is shared with another
+     * thread's strip but at its two ends), and a triangle straddles two
+     * only across a horizontal border. Strips are as tall as fits in 1 MiB
+     * of targets (the cache between a strip's clear and its triangles),
+     * 16 to 256 rows, and at least 4 per thread so the dynamic hand-out
+     * balances. Any height gives the same bytes. */
+    const size_t row_bytes = (size_t)fb->width * (4 + sizeof(float) + (fb->color ? 3 * sizeof(float) : 0));
+    int rows = SR__STRIP_MAX;
+    while (rows > SR__STRIP_MIN && (size_t)rows * row_bytes > ((size_t)1 << 20)) rows /= 2;
+    while (rows > SR__STRIP_MIN && (fb->height + rows - 1) / rows < 4 * ctx->threads) rows /= 2;
+    const int ntiles = (fb->height + rows - 1) / rows;
     rs.simd = ctx->simd;
     rs.probe = s->draw.probe;
     rs.eye = eye;
@@ -431,11 +429,10 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         uint64_t refs = 0;
         FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
-            for (int ty = t->y0 / tile; ty <= t->y1 / tile; ty++)
-                for (int tx = t->x0 / tile; tx <= t->x1 / tile; tx++) {
-                    start[ty * tiles_x + tx + 1]++;
-                    refs++;
-                }
+            for (int ty = t->y0 / rows; ty <= t->y1 / rows; ty++) {
+                start[ty + 1]++;
+                refs++;
+            }
         }
         if (refs > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many tile references");
         for (int t = 0; t < ntiles; t++) start[t + 1] += start[t];
@@ -446,11 +443,9 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         if (tri_total > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many triangles");
         FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
-            for (int ty = t->y0 / tile; ty <= t->y1 / tile; ty++)
-                for (int tx = t->x0 / tile; tx <= t->x1 / tile; tx++)
-                    bins[fill[ty * tiles_x + tx]++] = (uint32_t)i;
+            for (int ty = t->y0 / rows; ty <= t->y1 / rows; ty++) bins[fill[ty]++] = (uint32_t)i;
         }
-        tile_job job = {&rs, tris, start, bins, tile_counts, tiles_x, tile, clear, s->draw.clear_color};
+        tile_job job = {&rs, tris, start, bins, tile_counts, rows, clear, s->draw.clear_color};
         if (ctx->threads <= 1)
             for (int t = 0; t < ntiles; t++) run_tile(&job, t);
         else

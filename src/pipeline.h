@@ -20,10 +20,11 @@
 #define SR__MAX_VARYINGS SR_MAX_VARYINGS
 /* 3 vertices + one per clipping plane (w > 0, near, far, 4 guard-band sides). */
 #define SR__MAX_CLIP_VERTS 10
-/* Screen tiles are SR__TILE_SIZE .. SR__TILE_MAX pixels square, powers of
- * two (draw.c picks per draw): multiples of every SIMD group width. */
-#define SR__TILE_SIZE 64
-#define SR__TILE_MAX 256
+/* Screen tiles are strips of whole rows, SR__STRIP_MIN .. SR__STRIP_MAX
+ * rows tall (draw.c picks per draw). A SIMD group (8 pixels of one row from
+ * a multiple of 8) never leaves its strip. */
+#define SR__STRIP_MIN 16
+#define SR__STRIP_MAX 256
 
 /* ---- lights, prepared per draw (light.c) ---- */
 typedef struct sr__light {
