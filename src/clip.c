@@ -12,9 +12,6 @@
  */
 #include "pipeline.h"
 
-/* Below this, 1/w loses all precision; every real projection has
- * w >= near > 0 after near clipping anyway. */
-#define SR__W_EPSILON 1e-7f
 
 /* Signed distances in double: the clipper sees vertices up to 2^64 (vertex.c
  * rejects larger), and in float the distance of a vertex millions of

@@ -135,17 +135,11 @@ static void vertex_chunk_run(void *arg, int c)
     int nv = j->s->mesh->vertex_count;
     int begin = c * VERTEX_CHUNK, end = begin + VERTEX_CHUNK < nv ? begin + VERTEX_CHUNK : nv;
     vertex_chunk *vc = &j->vchunks[c];
-    sr__vertex_run(j->s, begin, end, j->verts, j->eye, j->valid, &vc->counters, &vc->lit);
-    /* outcodes once per vertex, not per triangle use (~6 per vertex) */
-    for (int v = begin; v < end; v++) {
-        j->code[v] = j->valid[v] ? (uint8_t)sr__clip_outcode(j->verts[v].clip, 1.0f, 1.0f) : 0;
-        j->gcode[v] = j->valid[v] ? (uint8_t)sr__clip_outcode(j->verts[v].clip, j->gx, j->gy) : 0;
-        /* projected once here, not once per triangle using the vertex
-         * (~6): only triangles whose vertices all have gcode 0 skip the
-         * clipper and read this */
-        if (j->valid[v] && !j->gcode[v])
-            j->screen[v] = sr__project(j->verts[v].clip, j->fb->width, j->fb->height, j->s->subpixel_bits);
-    }
+    /* outcodes and window positions once per vertex, not once per
+     * triangle using it (~6) */
+    const sr__vertex_screen scr = {j->code, j->gcode, j->screen, j->gx, j->gy, j->fb->width, j->fb->height,
+                                   j->s->subpixel_bits};
+    sr__vertex_run(j->s, begin, end, j->verts, j->eye, j->valid, &scr, &vc->counters, &vc->lit);
 }
 
 static void geo_chunk_run(void *arg, int c)

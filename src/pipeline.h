@@ -172,6 +172,9 @@ enum {
     SR__CLIP_NEAR = 1, SR__CLIP_FAR = 2, SR__CLIP_LEFT = 4, SR__CLIP_RIGHT = 8,
     SR__CLIP_BOTTOM = 16, SR__CLIP_TOP = 32, SR__CLIP_W = 64
 };
+/* Below this, 1/w loses all precision; every real projection has
+ * w >= near > 0 after near clipping anyway. */
+#define SR__W_EPSILON 1e-7f
 unsigned sr__clip_outcode(sr_vec4 c, float guard_x, float guard_y);
 int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float guard_x, float guard_y, sr__vtx *out);
 

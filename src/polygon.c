@@ -360,7 +360,7 @@ sr_result sr_draw_polygons(sr_context *ctx, sr_framebuffer *fb, const sr_scene *
     uint64_t vertices_lit = 0;
     pctx p;
     memset(&p, 0, sizeof p);
-    sr__vertex_run(s, 0, nv, verts, eye, valid, &p.sc, &vertices_lit);
+    sr__vertex_run(s, 0, nv, verts, eye, valid, NULL, &p.sc, &vertices_lit);
     st.vertices_in = (uint64_t)nv;
     st.vertices_lit = vertices_lit;
     st.triangles_in = (uint64_t)nfaces;

@@ -113,23 +113,35 @@ static void vertex_one(const sr__draw_setup *s, int i, sr__vtx *out, sr_vec3 *ey
     }
 }
 
+/* The outcodes and window position of vertex i (sr__vertex_screen). */
+static void vertex_screen_one(const sr__vertex_screen *scr, int i, const sr__vtx *out, const uint8_t *valid)
+{
+    scr->code[i] = valid[i] ? (uint8_t)sr__clip_outcode(out[i].clip, 1.0f, 1.0f) : 0;
+    scr->gcode[i] = valid[i] ? (uint8_t)sr__clip_outcode(out[i].clip, scr->gx, scr->gy) : 0;
+    if (valid[i] && !scr->gcode[i]) scr->screen[i] = sr__project(out[i].clip, scr->width, scr->height, scr->bits);
+}
+
 #ifdef SR__SIMD
 #define SR__LANES_W 4
 #include "lanes_begin.h"
 #include "vertex_lanes.h"
 #include "lanes_end.h"
 #undef vertex_lanes
+#undef lanes_snap
+#undef lanes_outcode
 #ifdef SR__AVX2
 #define SR__LANES_W 8
 #include "lanes_begin.h"
 #include "vertex_lanes.h"
 #include "lanes_end.h"
 #undef vertex_lanes
+#undef lanes_snap
+#undef lanes_outcode
 #endif
 #endif
 
 void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out, uint8_t *valid,
-                    sr__counters *c, uint64_t *lit)
+                    const sr__vertex_screen *scr, sr__counters *c, uint64_t *lit)
 {
     int i = begin;
 #ifdef SR__SIMD
@@ -141,11 +153,14 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
         !s->shader.model && s->mesh->normals) {
 #ifdef SR__AVX2
         if (s->simd >= SR_SIMD_AVX2)
-            i = vertex_lanes_8(s, begin, end, out, eye_out, valid, c, lit);
+            i = vertex_lanes_8(s, begin, end, out, eye_out, valid, scr, c, lit);
         else
 #endif
-            i = vertex_lanes_4(s, begin, end, out, eye_out, valid, c, lit);
+            i = vertex_lanes_4(s, begin, end, out, eye_out, valid, scr, c, lit);
     }
 #endif
-    for (; i < end; i++) vertex_one(s, i, out, eye_out, valid, c, lit);
+    for (; i < end; i++) {
+        vertex_one(s, i, out, eye_out, valid, c, lit);
+        if (scr) vertex_screen_one(scr, i, out, valid);
+    }
 }

@@ -8,11 +8,54 @@
  * vertex_one, so every vertex gets the scalar path's bytes:
  * tests/test_raster.c compares the images of every SIMD level. */
 #define vertex_lanes PL(vertex_lanes)
+#define lanes_snap PL(lanes_snap)
+#define lanes_outcode PL(lanes_outcode)
+
+/* sr__snap lane by lane: s = v 2^bits, clamped as sr__snap clamps (max/min
+ * with the limit second map NaN to -limit like its !(s > -limit)), then
+ * (double)s + (s >= 0 ? 0.5 : -0.5) truncated: in double, as sr__snap.
+ * |s| < 2^27, so int32 lanes hold it. */
+PL_FN PL_I lanes_snap(PL_V v, float scale)
+{
+    PL_V s = PL_MUL(v, PL_SET1(scale));
+    s = PL_MIN(PL_MAX(s, PL_SET1(-SR__SNAP_LIMIT)), PL_SET1(SR__SNAP_LIMIT));
+#if PL_W == 8
+    const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(s)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(s, 1));
+    const __m256d plus = _mm256_set1_pd(0.5), minus = _mm256_set1_pd(-0.5), zero = _mm256_setzero_pd();
+    const __m256d rl = _mm256_add_pd(lo, _mm256_blendv_pd(minus, plus, _mm256_cmp_pd(lo, zero, _CMP_GE_OQ)));
+    const __m256d rh = _mm256_add_pd(hi, _mm256_blendv_pd(minus, plus, _mm256_cmp_pd(hi, zero, _CMP_GE_OQ)));
+    return _mm256_set_m128i(_mm256_cvttpd_epi32(rh), _mm256_cvttpd_epi32(rl));
+#else
+    const __m128d lo = _mm_cvtps_pd(s), hi = _mm_cvtps_pd(_mm_movehl_ps(s, s));
+    const __m128d plus = _mm_set1_pd(0.5), minus = _mm_set1_pd(-0.5), zero = _mm_setzero_pd();
+    const __m128d ml = _mm_cmpge_pd(lo, zero), mh = _mm_cmpge_pd(hi, zero);
+    const __m128d rl = _mm_add_pd(lo, _mm_or_pd(_mm_and_pd(ml, plus), _mm_andnot_pd(ml, minus)));
+    const __m128d rh = _mm_add_pd(hi, _mm_or_pd(_mm_and_pd(mh, plus), _mm_andnot_pd(mh, minus)));
+    return _mm_unpacklo_epi64(_mm_cvttpd_epi32(rl), _mm_cvttpd_epi32(rh));
+#endif
+}
+
+/* sr__clip_outcode lane by lane (the same float distances; a bit is set
+ * where the distance is not >= 0, NaN included). */
+PL_FN PL_I lanes_outcode(PL_V x, PL_V y, PL_V z, PL_V w, float gx, float gy)
+{
+    const PL_V zero = PL_ZERO(), g = PL_SET1(gx), h = PL_SET1(gy);
+#define OUT(dist, bit) PL_ANDNOTI(PL_F2I(PL_GE(dist, zero)), PL_SET1I(bit))
+    PL_I code = OUT(PL_SUB(w, PL_SET1(SR__W_EPSILON)), SR__CLIP_W);
+    code = PL_ORI(code, OUT(PL_SUB(w, z), SR__CLIP_NEAR));
+    code = PL_ORI(code, OUT(z, SR__CLIP_FAR));
+    code = PL_ORI(code, OUT(PL_ADD(x, PL_MUL(g, w)), SR__CLIP_LEFT));
+    code = PL_ORI(code, OUT(PL_SUB(PL_MUL(g, w), x), SR__CLIP_RIGHT));
+    code = PL_ORI(code, OUT(PL_ADD(y, PL_MUL(h, w)), SR__CLIP_BOTTOM));
+    code = PL_ORI(code, OUT(PL_SUB(PL_MUL(h, w), y), SR__CLIP_TOP));
+#undef OUT
+    return code;
+}
 
 /* Vertices [begin, end) for a plan whose only varying is the lit colour;
  * returns the first vertex not done (fewer than PL_W remain). */
 PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out,
-                                  uint8_t *valid, sr__counters *c, uint64_t *lit)
+                                  uint8_t *valid, const sr__vertex_screen *scr, sr__counters *c, uint64_t *lit)
 {
     const sr_mesh *m = s->mesh;
     const sr__shader *sh = &s->shader;
@@ -92,10 +135,32 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
                 v->var[oc + 2] = o[9][k];
             }
             *lit += PL_W;
+            if (scr) {
+                int32_t code[PL_W], gcode[PL_W], sx[PL_W], sy[PL_W];
+                float sz[PL_W], siw[PL_W];
+                PL_STOREUI(code, lanes_outcode(cx, cy, cz, cw, 1.0f, 1.0f));
+                PL_STOREUI(gcode, lanes_outcode(cx, cy, cz, cw, scr->gx, scr->gy));
+                /* sr__project: the same expressions */
+                const PL_V half = PL_SET1(0.5f), iw = PL_DIV(one, cw);
+                const PL_V xn = PL_MUL(cx, iw), yn = PL_MUL(cy, iw);
+                const float scale = (float)(1 << scr->bits);
+                PL_STOREUI(sx, lanes_snap(PL_MUL(PL_ADD(PL_MUL(xn, half), half), PL_SET1((float)scr->width)), scale));
+                PL_STOREUI(sy, lanes_snap(PL_MUL(PL_SUB(half, PL_MUL(yn, half)), PL_SET1((float)scr->height)), scale));
+                PL_STOREU(sz, PL_MUL(cz, iw));
+                PL_STOREU(siw, iw);
+                for (int k = 0; k < PL_W; k++) {
+                    scr->code[i + k] = (uint8_t)code[k];
+                    scr->gcode[i + k] = (uint8_t)gcode[k];
+                    if (!gcode[k]) scr->screen[i + k] = (sr__svtx){sx[k], sy[k], sz[k], siw[k]};
+                }
+            }
             continue;
         }
     scalar:
-        for (int k = 0; k < PL_W; k++) vertex_one(s, i + k, out, eye_out, valid, c, lit);
+        for (int k = 0; k < PL_W; k++) {
+            vertex_one(s, i + k, out, eye_out, valid, c, lit);
+            if (scr) vertex_screen_one(scr, i + k, out, valid);
+        }
     }
     return i;
 }

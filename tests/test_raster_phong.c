@@ -323,15 +323,23 @@ static void render_gouraud(fixture *f, sr_context *ctx, const config *c, bool cl
                       .clamp_vertex_colors = clamp, .cull = SR_CULL_BACK};
     sr_framebuffer_clear(fb, sr_v3(0.1f, 0.2f, 0.3f));
     memset(total, 0, sizeof *total);
-    for (int pass = 0; pass < 2; pass++) {
+    for (int pass = 0; pass < 3; pass++) {
         if (pass == 1) {
             d.mesh = rnd;
             d.model = sr_mat4_identity();
             d.cull = SR_CULL_NONE;
         }
+        if (pass == 2) { /* across the near plane and off the right edge: outcodes, clipping */
+            d.mesh = f->sphere;
+            d.model = sr_mat4_translate(sr_v3(0.6f, 0.2f, -0.2f));
+            d.cull = SR_CULL_BACK;
+        }
         sr_stats st;
         assert_int_equal(sr_draw(ctx, fb, &scene, &d, &st), SR_OK);
         total->vertices_lit += st.vertices_lit;
+        total->triangles_clipped += st.triangles_clipped;
+        total->triangles_outside += st.triangles_outside;
+        total->triangles_culled += st.triangles_culled;
         total->triangles_rejected += st.triangles_rejected;
         total->fragments_passed += st.fragments_passed;
         total->specular_evals += st.specular_evals;
@@ -368,6 +376,8 @@ static void test_gouraud_vertex_lanes(void **state)
                                 assert_true(st[0].fragments_passed > 2000);
                                 assert_true(st[0].vertices_lit > 300);
                                 assert_true(st[0].triangles_rejected == 2);
+                                assert_true(st[0].triangles_clipped > 4);
+                                assert_true(st[0].triangles_outside > 20);
                                 continue;
                             }
                             int b = 0;
