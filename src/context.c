@@ -96,6 +96,7 @@ sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
     sr_context_desc d = desc ? *desc : (sr_context_desc){0};
     if (d.threads < 0 || d.threads > 256) return SR_ERR_RANGE;
     if ((unsigned)d.simd > SR_SIMD_AVX2) return SR_ERR_RANGE;
+    if (d.spin_us < -1 || d.spin_us > 1000000) return SR_ERR_RANGE;
     sr_alloc_fn alloc = d.alloc ? d.alloc : default_alloc;
     sr_context *ctx = alloc(d.alloc_user, NULL, sizeof *ctx);
     if (!ctx) return SR_ERR_NOMEM;
@@ -105,6 +106,7 @@ sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
     ctx->threads = d.threads ? d.threads : online_cores();
     sr_simd have = best_simd();
     ctx->simd = d.simd == SR_SIMD_AUTO || d.simd > have ? have : d.simd;
+    ctx->spin_us = d.spin_us == 0 ? 2000 : d.spin_us < 0 ? 0 : d.spin_us;
     *out = ctx;
     return SR_OK;
 }

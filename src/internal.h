@@ -27,6 +27,7 @@ struct sr_context {
     void *alloc_user;
     int threads;
     sr_simd simd;                 /* resolved: what the raster loops use */
+    int spin_us;                  /* resolved: idle workers poll this long */
     struct sr_threadpool *pool;   /* created on first multi-threaded draw */
     void *scratch[SR__SCRATCH_SLOTS]; /* per-draw working memory, reused */
     size_t scratch_size[SR__SCRATCH_SLOTS];

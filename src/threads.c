@@ -6,6 +6,8 @@
  * touches, and each tile's work is fixed by the submission order.
  */
 #include <pthread.h>
+#include <stdbool.h>
+#include <time.h>
 #include <stdatomic.h>
 #include "internal.h"
 #include "threads.h"
@@ -13,6 +15,7 @@
 struct sr_threadpool {
     sr_context *ctx;
     int worker_count;
+    int spin_us;              /* ctx->spin_us */
     pthread_t *workers;
     pthread_mutex_t lock;
     pthread_cond_t wake, done;
@@ -35,14 +38,10 @@ static void run_indices(struct sr_threadpool *p)
 }
 
 /* A draw hands out three jobs within a millisecond (vertices, triangles,
- * tiles): a thread that has just finished one spins a little before it
- * sleeps, because waking a sleeping thread costs tens of microseconds (far
- * more on a virtual machine, where the idle vCPU itself sleeps). Between
- * frames the spin runs out and the threads block. SPIN_LIMIT pauses are
- * ~0.4 ms on the machine of docs/performance.md (a pause is ~20 ns there),
- * longer than the serial binning between the triangle and tile jobs. */
-#define SPIN_LIMIT 20000
-
+ * tiles): a thread that has just finished one polls for the next for
+ * ctx->spin_us (sr_context_desc.spin_us) before it sleeps, because waking a
+ * sleeping thread costs tens of microseconds on bare metal and 0.1 to 3 ms
+ * on a virtual machine, where the idle vCPU itself sleeps. */
 static inline void cpu_relax(void)
 {
 #if defined(__x86_64__) || defined(__i386__)
@@ -50,13 +49,45 @@ static inline void cpu_relax(void)
 #endif
 }
 
+static double now_us(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e6 + (double)t.tv_nsec * 1e-3;
+}
+
+/* Polls until done(p, arg) or spin_us have passed; true when done. */
+static bool spin_until(const struct sr_threadpool *p, bool (*done)(const struct sr_threadpool *, unsigned),
+                       unsigned arg)
+{
+    if (p->spin_us <= 0) return done(p, arg);
+    const double t0 = now_us();
+    for (;;) {
+        for (int i = 0; i < 64; i++) {
+            if (done(p, arg)) return true;
+            cpu_relax();
+        }
+        if (now_us() - t0 > (double)p->spin_us) return done(p, arg);
+    }
+}
+
+static bool job_posted(const struct sr_threadpool *p, unsigned seen)
+{
+    return atomic_load(&p->generation) != seen || atomic_load(&p->quit);
+}
+
+static bool workers_idle(const struct sr_threadpool *p, unsigned unused)
+{
+    (void)unused;
+    return atomic_load(&p->busy) == 0;
+}
+
 static void *worker_main(void *arg)
 {
     struct sr_threadpool *p = arg;
     unsigned seen = 0;
     for (;;) {
-        for (int spin = 0; spin < SPIN_LIMIT && atomic_load(&p->generation) == seen && !atomic_load(&p->quit); spin++)
-            cpu_relax();
+        spin_until(p, job_posted, seen);
         pthread_mutex_lock(&p->lock);
         while (!atomic_load(&p->quit) && atomic_load(&p->generation) == seen) pthread_cond_wait(&p->wake, &p->lock);
         if (atomic_load(&p->quit)) {
@@ -101,6 +132,7 @@ static sr_result pool_create(sr_context *ctx)
         return SR_ERR_NOMEM;
     }
     p->ctx = ctx;
+    p->spin_us = ctx->spin_us;
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->wake, NULL);
     pthread_cond_init(&p->done, NULL);
@@ -138,7 +170,7 @@ sr_result sr__parallel_for(sr_context *ctx, int count, sr__job_fn fn, void *arg)
     pthread_cond_broadcast(&p->wake);
     pthread_mutex_unlock(&p->lock);
     run_indices(p);
-    for (int spin = 0; spin < SPIN_LIMIT && atomic_load(&p->busy) > 0; spin++) cpu_relax();
+    spin_until(p, workers_idle, 0);
     pthread_mutex_lock(&p->lock);
     while (atomic_load(&p->busy) > 0) pthread_cond_wait(&p->done, &p->lock);
     pthread_mutex_unlock(&p->lock);

@@ -23,6 +23,9 @@ static void test_context_errors(void **state)
     assert_int_equal(sr_context_create(&(sr_context_desc){.threads = -1}, &ctx), SR_ERR_RANGE);
     assert_null(ctx);
     assert_int_equal(sr_context_create(&(sr_context_desc){.threads = 1000}, &ctx), SR_ERR_RANGE);
+    assert_int_equal(sr_context_create(&(sr_context_desc){.spin_us = -2}, &ctx), SR_ERR_RANGE);
+    assert_int_equal(sr_context_create(&(sr_context_desc){.spin_us = 1000001}, &ctx), SR_ERR_RANGE);
+    assert_null(ctx);
     assert_int_equal(sr_context_create(NULL, &ctx), SR_OK);
     assert_true(sr_context_threads(ctx) >= 1);
     assert_string_equal(sr_context_errmsg(ctx), "");

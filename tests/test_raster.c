@@ -389,10 +389,12 @@ static void test_thread_count_invariance(void **state)
     sr_mesh m = ts_mesh(64, pos, NULL, col, 60, idx);
     sr_scene scene = {0};
     uint8_t *ref = NULL;
-    int counts[4] = {1, 2, 3, 8};
-    for (int k = 0; k < 4; k++) {
+    /* 8 threads twice: polling idle workers (the default) and sleeping ones */
+    int counts[5] = {1, 2, 3, 8, 8};
+    for (int k = 0; k < 5; k++) {
         sr_context *ctx = NULL;
-        assert_int_equal(sr_context_create(&(sr_context_desc){.threads = counts[k]}, &ctx), SR_OK);
+        assert_int_equal(sr_context_create(&(sr_context_desc){.threads = counts[k], .spin_us = k == 4 ? -1 : 0}, &ctx),
+                         SR_OK);
         sr_framebuffer *fb = ts_fb(ctx, W, H);
         assert_int_equal(sr_draw(ctx, fb, &scene, &(sr_draw_desc){.mesh = &m, .shading = SR_SHADING_UNLIT, .cull = SR_CULL_NONE}, NULL),
                          SR_OK);

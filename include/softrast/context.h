@@ -40,13 +40,20 @@ typedef struct sr_context_desc {
                            core; 1 = draw on the calling thread only.
                            Images do not depend on this value. */
     sr_simd simd;       /* widest SIMD allowed; images do not depend on it */
+    int spin_us;        /* how long a worker that ran out of work keeps
+                           polling for the next job before it sleeps, in
+                           microseconds: 0 = the default, 2000 (a draw hands
+                           out three jobs in quick succession, and waking a
+                           sleeping thread costs 0.1 to 3 ms on a virtual
+                           machine); -1 = sleep at once; at most 1000000.
+                           Only CPU time and latency depend on it. */
 } sr_context_desc;
 
 typedef struct sr_context sr_context;
 
 /* Creates a context. desc may be NULL (all defaults). On failure *out is
- * NULL. Errors: SR_ERR_NULL (out), SR_ERR_RANGE (threads < 0 or > 256),
- * SR_ERR_NOMEM. */
+ * NULL. Errors: SR_ERR_NULL (out), SR_ERR_RANGE (threads < 0 or > 256, an
+ * unknown simd, spin_us < -1 or > 1000000), SR_ERR_NOMEM. */
 sr_result sr_context_create(const sr_context_desc *desc, sr_context **out);
 /* Destroys ctx; NULL is a harmless no-op. */
 void sr_context_destroy(sr_context *ctx);

@@ -123,6 +123,7 @@ static void measure(run *runs, int nr, int frames, double budget_ms, int min_fra
                 u->ms[u->n] = frame_ms(u, 2 + u->n, NULL, &u->cpu[u->n]);
                 u->n++;
             }
+            rs_quiesce();
             if (u->n < u->want) more = true;
         }
     }

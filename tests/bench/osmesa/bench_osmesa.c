@@ -288,6 +288,7 @@ static int child(const char *name, const char *out, bool quick)
                 c->ms[c->n] = cfg_frame(c, &g, 2 + c->n, &c->cpu[c->n]);
                 c->n++;
             }
+            rs_quiesce();
             if (c->n < want[i]) more = true;
         }
     }

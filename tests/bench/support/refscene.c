@@ -72,6 +72,12 @@ sr_result rs_frame(sr_context *ctx, sr_framebuffer *fb, rs_scene *s, int frame, 
     return sr_draw(ctx, fb, &s->scene, &s->draw, stats);
 }
 
+void rs_quiesce(void)
+{
+    struct timespec t = {0, 3000000}; /* 3 ms: above the 2 ms default spin */
+    nanosleep(&t, NULL);
+}
+
 double rs_now_ms(void)
 {
     struct timespec t;

@@ -42,6 +42,11 @@ sr_mat4 rs_model(int frame);
 sr_result rs_frame(sr_context *ctx, sr_framebuffer *fb, rs_scene *s, int frame, sr_stats *stats);
 
 /* Monotonic clock in milliseconds. */
+/* Sleeps until softrast's idle workers have stopped polling for work
+ * (sr_context_desc.spin_us, 2 ms by default): called between the chunks of
+ * different configurations, so a spinning worker never takes a core from
+ * the next one (Mesa's frames included). */
+void rs_quiesce(void);
 double rs_now_ms(void);
 /* CPU time of the whole process (every thread) in milliseconds: on a
  * loaded machine wall time includes waiting for a core, CPU time does not. */
