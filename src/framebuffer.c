@@ -3,6 +3,7 @@
  * float -> 8-bit conversion of the library. */
 #include <string.h>
 #include "internal.h"
+#include "simd.h"
 
 uint8_t sr_unorm8(float c) { return sr__unorm8(c); }
 
@@ -70,6 +71,21 @@ void sr__framebuffer_clear_rect(sr_framebuffer *fb, sr_vec3 color, int x0, int y
             rowf[3 * i + 1] = g;
             rowf[3 * i + 2] = b;
         }
+#ifdef SR__SIMD
+    if (x0 == 0 && run == width && !rowf) {
+        /* whole rows are one run: pure 16-byte stores, no reads (memcpy
+         * from the first row would read as much as it writes) */
+        const size_t n = width * (size_t)(y1 - y0 + 1);
+        uint32_t word;
+        memcpy(&word, px, 4);
+        const __m128i v = _mm_set1_epi32((int)word);
+        size_t i = 0;
+        for (; i + 4 <= n; i += 4) _mm_storeu_si128((__m128i *)(void *)(row8 + 4 * i), v);
+        for (; i < n; i++) memcpy(row8 + 4 * i, px, 4);
+        memset(fb->depth + first, 0, n * sizeof(float)); /* 0.0f: the far plane */
+        return;
+    }
+#endif
     for (int y = y0; y <= y1; y++) {
         const size_t at = (size_t)y * width + (size_t)x0;
         if (y > y0) {
