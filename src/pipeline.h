@@ -196,7 +196,18 @@ static inline int64_t sr__snap(float v, int bits)
      * exact in double, and the conversion truncates towards zero */
     return (int64_t)((double)s + (s >= 0.0f ? 0.5 : -0.5));
 }
-int64_t sr__floor_div(int64_t a, int64_t b); /* b > 0 */
+/* floor(a / 2^bits) with shifts of non-negative values only (a right shift
+ * of a negative one is implementation-defined in C); |a| < 2^62. */
+static inline int64_t sr__floor_shift(int64_t a, int bits)
+{
+    return a >= 0 ? a >> bits : -((-a + ((int64_t)1 << bits) - 1) >> bits);
+}
+static inline int64_t sr__floor_div(int64_t a, int64_t b) /* b > 0 */
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && (a < 0)) q--;
+    return q;
+}
 
 /* A vertex in window space: snapped position, depth z/w, and 1/w. Every
  * path that rasterises (the vertex stage for unclipped vertices, setup for

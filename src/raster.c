@@ -195,6 +195,14 @@ SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_affine(const sr__raster_stat
 #endif
 #endif
 
+static inline void raster_count(sr__raster_counts *counts, uint64_t tested, uint64_t passed, int nvar)
+{
+    counts->tested += tested;
+    counts->passed += passed;
+    counts->shaded += passed;
+    counts->varyings += passed * (uint64_t)nvar;
+}
+
 SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int rx0, int ry0, int rx1, int ry1,
                             sr__raster_counts *counts, const unsigned F)
 {
@@ -206,6 +214,33 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     const int nvar = (F & RF_COLOR) ? 3 : (F & RF_PHONG) ? rs->nvar : 0;
     const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
     const bool dwrite = rs->depth_write;
+    uint64_t tested = 0, passed = 0;
+#ifdef SR__SIMD
+    if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
+#ifdef SR__AVX2
+        if (rs->simd >= SR_SIMD_AVX2)
+            passed = (F & RF_CONSTANT)      ? rows_color_8_constant(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
+                     : (F & RF_PERSPECTIVE) ? rows_color_8_persp(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
+                                            : rows_color_8_affine(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);
+        else
+#endif
+            passed = rows_color_4(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
+        raster_count(counts, tested, passed, nvar);
+        return;
+    }
+    if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */
+#ifdef SR__AVX2
+        if (F & RF_AVX2)
+            passed = (F & RF_PERSPECTIVE) ? rows_phong_8_persp(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
+                                          : rows_phong_8_affine(rs, tri, x0, y0, x1, y1, &tested, &counts->shade);
+        else
+#endif
+            passed = rows_phong_4(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
+        counts->pixels_lit += passed;
+        raster_count(counts, tested, passed, nvar);
+        return;
+    }
+#endif
     /* Per-triangle constants in locals: the framebuffer stores below go
      * through byte pointers, which may alias anything, so the compiler would
      * otherwise reload every plane coefficient for every pixel. */
@@ -219,31 +254,6 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
         d2[k] = tri->d2[k];
     }
     const size_t width = (size_t)fb->width;
-    uint64_t tested = 0, passed = 0;
-#ifdef SR__SIMD
-    if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
-#ifdef SR__AVX2
-        if (rs->simd >= SR_SIMD_AVX2)
-            passed = (F & RF_CONSTANT)      ? rows_color_8_constant(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
-                     : (F & RF_PERSPECTIVE) ? rows_color_8_persp(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
-                                            : rows_color_8_affine(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);
-        else
-#endif
-            passed = rows_color_4(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
-        y1 = y0 - 1; /* done: skip the scalar rows */
-    }
-    if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */
-#ifdef SR__AVX2
-        if (F & RF_AVX2)
-            passed = (F & RF_PERSPECTIVE) ? rows_phong_8_persp(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
-                                          : rows_phong_8_affine(rs, tri, x0, y0, x1, y1, &tested, &counts->shade);
-        else
-#endif
-            passed = rows_phong_4(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
-        counts->pixels_lit += passed;
-        y1 = y0 - 1;
-    }
-#endif
     for (int y = y0; y <= y1; y++) {
         int xa = x0, xb = x1;
         if (!row_span(tri, y, &xa, &xb)) continue;
@@ -317,10 +327,7 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
             }
         }
     }
-    counts->tested += tested;
-    counts->passed += passed;
-    counts->shaded += passed;
-    counts->varyings += passed * (uint64_t)nvar;
+    raster_count(counts, tested, passed, nvar);
 }
 
 static void raster_constant(const sr__raster_state *rs, const sr__tri *t, int a, int b, int c, int d,

@@ -15,12 +15,6 @@
 #include "pipeline.h"
 
 
-int64_t sr__floor_div(int64_t a, int64_t b) /* b > 0 */
-{
-    int64_t q = a / b;
-    if ((a % b != 0) && (a < 0)) q--;
-    return q;
-}
 
 int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, const sr__svtx *s0,
                        const sr__svtx *s1, const sr__svtx *s2, int nvar, int width, int height, int bits, sr_cull cull,
@@ -58,8 +52,8 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
         if (sy[i] < miny) miny = sy[i];
         if (sy[i] > maxy) maxy = sy[i];
     }
-    int64_t bx0 = sr__floor_div(minx - half + one - 1, one), bx1 = sr__floor_div(maxx - half, one);
-    int64_t by0 = sr__floor_div(miny - half + one - 1, one), by1 = sr__floor_div(maxy - half, one);
+    int64_t bx0 = sr__floor_shift(minx - half + one - 1, bits), bx1 = sr__floor_shift(maxx - half, bits);
+    int64_t by0 = sr__floor_shift(miny - half + one - 1, bits), by1 = sr__floor_shift(maxy - half, bits);
     if (bx0 < 0) bx0 = 0;
     if (by0 < 0) by0 = 0;
     if (bx1 > width - 1) bx1 = width - 1;
