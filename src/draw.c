@@ -155,8 +155,26 @@ static void geo_chunk_run(void *arg, int c)
     const sr_vec3 *eye = j->eye;
     /* the probe reports culled triangles: they take the full path */
     const bool fast_cull = s->draw.cull != SR_CULL_NONE && !s->draw.probe;
+    const uint8_t *valid = j->valid, *code = j->code, *gcode = j->gcode;
+    const sr__svtx *screen = j->screen;
+    const sr_cull cull = s->draw.cull;
+    const bool front_cw = s->front_cw;
     for (int i = g->first; i < g->first + g->count; i++) {
         uint32_t ia = mesh->indices[3 * i], ib = mesh->indices[3 * i + 1], ic = mesh->indices[3 * i + 2];
+        if (fast_cull && ia < (uint32_t)nv && ib < (uint32_t)nv && ic < (uint32_t)nv &&
+            (valid[ia] & valid[ib] & valid[ic]) && !(code[ia] & code[ib] & code[ic]) &&
+            !(gcode[ia] | gcode[ib] | gcode[ic])) {
+            /* the common case first: usable, not outside, no clipping;
+             * setup's own test on the snapped area, inline (most triangles
+             * of a closed mesh end here) */
+            const sr__svtx *a = &screen[ia], *b = &screen[ib], *cc = &screen[ic];
+            const int64_t area2 = (b->X - a->X) * (cc->Y - a->Y) - (b->Y - a->Y) * (cc->X - a->X);
+            const bool front = (area2 < 0) != front_cw;
+            if (area2 != 0 && ((cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front))) {
+                st->triangles_culled++;
+                continue;
+            }
+        }
         if (ia >= (uint32_t)nv || ib >= (uint32_t)nv || ic >= (uint32_t)nv || !j->valid[ia] || !j->valid[ib] ||
             !j->valid[ic]) {
             st->triangles_rejected++;
@@ -187,17 +205,6 @@ static void geo_chunk_run(void *arg, int c)
                 ps[k] = &spoly[k];
             }
         } else {
-            if (fast_cull) {
-                /* setup's own test on the snapped area, inline: most
-                 * triangles of a closed mesh end here */
-                const sr__svtx *a = &j->screen[ia], *b = &j->screen[ib], *cc = &j->screen[ic];
-                const int64_t area2 = (b->X - a->X) * (cc->Y - a->Y) - (b->Y - a->Y) * (cc->X - a->X);
-                const bool front = (area2 < 0) != s->front_cw;
-                if (area2 != 0 && ((s->draw.cull == SR_CULL_BACK && !front) || (s->draw.cull == SR_CULL_FRONT && front))) {
-                    st->triangles_culled++;
-                    continue;
-                }
-            }
             for (int k = 0; k < 3; k++) pv[k] = tv[k];
             ps[0] = &j->screen[ia];
             ps[1] = &j->screen[ib];
