@@ -403,6 +403,8 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
     while (rows > SR__STRIP_MIN && (size_t)rows * row_bytes > ((size_t)1 << 20)) rows /= 2;
     while (rows > SR__STRIP_MIN && (fb->height + rows - 1) / rows < 4 * ctx->threads) rows /= 2;
     const int ntiles = (fb->height + rows - 1) / rows;
+    int shift = 0; /* rows = 2^shift: strip of row y is y >> shift */
+    while ((1 << shift) < rows) shift++;
     rs.simd = ctx->simd;
     rs.probe = s->draw.probe;
     rs.eye = eye;
@@ -430,10 +432,9 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         uint64_t refs = 0;
         FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
-            for (int ty = t->y0 / rows; ty <= t->y1 / rows; ty++) {
-                start[ty + 1]++;
-                refs++;
-            }
+            const int a = t->y0 >> shift, b = t->y1 >> shift;
+            for (int ty = a; ty <= b; ty++) start[ty + 1]++;
+            refs += (uint64_t)(b - a + 1);
         }
         if (refs > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many tile references");
         for (int t = 0; t < ntiles; t++) start[t + 1] += start[t];
@@ -444,7 +445,7 @@ sr_result sr_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene *scene, co
         if (tri_total > UINT32_MAX) return sr__error(ctx, SR_ERR_OVERFLOW, "sr_draw: too many triangles");
         FOR_EACH_TRI(gchunks, ntc, i) {
             const sr__tri *t = &tris[i];
-            for (int ty = t->y0 / rows; ty <= t->y1 / rows; ty++) bins[fill[ty]++] = (uint32_t)i;
+            for (int ty = t->y0 >> shift, b = t->y1 >> shift; ty <= b; ty++) bins[fill[ty]++] = (uint32_t)i;
         }
         tile_job job = {&rs, tris, start, bins, tile_counts, rows, clear, s->draw.clear_color};
         if (ctx->threads <= 1)
