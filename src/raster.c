@@ -32,7 +32,9 @@ enum {
     RF_SIMD = 32,       /* the 4-wide span loop (specialised variants) */
     RF_GL = 64,         /* Phong with the built-in GL terms only (no model,
                            no tangent frame, no uv): lighting inlined */
-    RF_AVX2 = 128       /* with RF_GL | RF_SIMD: the 8-lane AVX2 rows */
+    RF_AVX2 = 128,      /* with RF_GL | RF_SIMD: the 8-lane AVX2 rows */
+    RF_LESS = 256       /* the SIMD colour rows for depth LESS with depth
+                           writes (the usual state), fixed at compile time */
 };
 
 /* Phong: renormalise the interpolated normal (unless the knob says not to),
@@ -180,6 +182,9 @@ static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
 COLOR_ENTRY(rows_color_8_constant, RF_CONSTANT)
 COLOR_ENTRY(rows_color_8_affine, RF_COLOR)
 COLOR_ENTRY(rows_color_8_persp, RF_COLOR | RF_PERSPECTIVE)
+COLOR_ENTRY(rows_color_8_constant_less, RF_CONSTANT | RF_LESS)
+COLOR_ENTRY(rows_color_8_affine_less, RF_COLOR | RF_LESS)
+COLOR_ENTRY(rows_color_8_persp_less, RF_COLOR | RF_PERSPECTIVE | RF_LESS)
 #undef COLOR_ENTRY
 SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_persp(const sr__raster_state *rs, const sr__tri *tri, int x0,
                                                            int y0, int x1, int y1, uint64_t *tested, sr__counters *c)
@@ -218,7 +223,12 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
 #ifdef SR__SIMD
     if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
 #ifdef SR__AVX2
-        if (rs->simd >= SR_SIMD_AVX2)
+        if (rs->simd >= SR_SIMD_AVX2 && !always && !lequal && dwrite)
+            passed = (F & RF_CONSTANT) ? rows_color_8_constant_less(tri, fb, x0, y0, x1, y1, false, false, true, &tested)
+                     : (F & RF_PERSPECTIVE)
+                         ? rows_color_8_persp_less(tri, fb, x0, y0, x1, y1, false, false, true, &tested)
+                         : rows_color_8_affine_less(tri, fb, x0, y0, x1, y1, false, false, true, &tested);
+        else if (rs->simd >= SR_SIMD_AVX2)
             passed = (F & RF_CONSTANT)      ? rows_color_8_constant(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
                      : (F & RF_PERSPECTIVE) ? rows_color_8_persp(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
                                             : rows_color_8_affine(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);

@@ -116,14 +116,15 @@ PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL
     /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
     const PL_V z = PL_MIN(PL_MAX(PL_ADD(k->zr, PL_MUL(k->zx, dx)), zero), one);
     PL_V pass = inside;
-    if (!k->always) {
+    const bool always = (F & RF_LESS) ? false : k->always, lequal = (F & RF_LESS) ? false : k->lequal;
+    if (!always) {
         PL_V t = PL_GT(z, stored);
-        if (k->lequal) t = PL_OR(t, PL_EQ(z, stored));
+        if (lequal) t = PL_OR(t, PL_EQ(z, stored));
         pass = PL_AND(pass, t);
     }
     const int mask = PL_MOVEMASK(pass);
     if (!mask) return 0;
-    if (k->dwrite) PL_STOREU(depth, PL_SEL(pass, z, stored));
+    if ((F & RF_LESS) || k->dwrite) PL_STOREU(depth, PL_SEL(pass, z, stored));
     /* three named channels, no array: -O2 keeps them in registers */
     PL_V c0, c1, c2;
     if (F & RF_CONSTANT) {
@@ -190,7 +191,11 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
     k.flat[0] = PL_SET1(tri->flat_color.x);
     k.flat[1] = PL_SET1(tri->flat_color.y);
     k.flat[2] = PL_SET1(tri->flat_color.z);
-    k.always = always, k.lequal = lequal, k.dwrite = dwrite;
+    /* RF_LESS: the caller guarantees LESS with writes; constants let the
+     * compiler drop the other depth modes from the group loop */
+    k.always = (F & RF_LESS) ? false : always;
+    k.lequal = (F & RF_LESS) ? false : lequal;
+    k.dwrite = (F & RF_LESS) ? true : dwrite;
     const size_t width = (size_t)fb->width;
     const PL_V centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     uint64_t passed = 0, tested = 0;
