@@ -186,16 +186,17 @@ COLOR_ENTRY(rows_color_8_constant_less, RF_CONSTANT | RF_LESS)
 COLOR_ENTRY(rows_color_8_affine_less, RF_COLOR | RF_LESS)
 COLOR_ENTRY(rows_color_8_persp_less, RF_COLOR | RF_PERSPECTIVE | RF_LESS)
 #undef COLOR_ENTRY
-SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_persp(const sr__raster_state *rs, const sr__tri *tri, int x0,
-                                                           int y0, int x1, int y1, uint64_t *tested, sr__counters *c)
-{
-    return rows_phong_8(rs, tri, x0, y0, x1, y1, tested, c, RF_PHONG | RF_GL | RF_PERSPECTIVE);
-}
-SR__NOINLINE PL_TARGET static uint64_t rows_phong_8_affine(const sr__raster_state *rs, const sr__tri *tri, int x0,
-                                                            int y0, int x1, int y1, uint64_t *tested, sr__counters *c)
-{
-    return rows_phong_8(rs, tri, x0, y0, x1, y1, tested, c, RF_PHONG | RF_GL);
-}
+#define PHONG_ENTRY(name, flags)                                                                                  \
+    SR__NOINLINE PL_TARGET static uint64_t name(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, \
+                                                int y1, uint64_t *tested, sr__counters *c)                          \
+    {                                                                                                             \
+        return rows_phong_8(rs, tri, x0, y0, x1, y1, tested, c, flags);                                           \
+    }
+PHONG_ENTRY(rows_phong_8_persp, RF_PHONG | RF_GL | RF_PERSPECTIVE)
+PHONG_ENTRY(rows_phong_8_affine, RF_PHONG | RF_GL)
+PHONG_ENTRY(rows_phong_8_persp_less, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_LESS)
+PHONG_ENTRY(rows_phong_8_affine_less, RF_PHONG | RF_GL | RF_LESS)
+#undef PHONG_ENTRY
 #include "lanes_end.h"
 #endif
 #endif
@@ -241,8 +242,11 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */
 #ifdef SR__AVX2
         if (F & RF_AVX2)
-            passed = (F & RF_PERSPECTIVE) ? rows_phong_8_persp(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
-                                          : rows_phong_8_affine(rs, tri, x0, y0, x1, y1, &tested, &counts->shade);
+            passed = !always && !lequal && dwrite
+                         ? ((F & RF_PERSPECTIVE) ? rows_phong_8_persp_less(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
+                                                 : rows_phong_8_affine_less(rs, tri, x0, y0, x1, y1, &tested, &counts->shade))
+                         : ((F & RF_PERSPECTIVE) ? rows_phong_8_persp(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
+                                                 : rows_phong_8_affine(rs, tri, x0, y0, x1, y1, &tested, &counts->shade));
         else
 #endif
             passed = rows_phong_4(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);

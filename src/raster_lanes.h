@@ -415,8 +415,10 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     sr_framebuffer *fb = rs->fb;
     const sr__shader *sh = rs->shader;
     const sr_plan *pl = rs->plan;
-    const bool always = rs->depth_func == SR_DEPTH_ALWAYS, lequal = rs->depth_func == SR_DEPTH_LEQUAL;
-    const bool dwrite = rs->depth_write;
+    /* RF_LESS: the caller guarantees LESS with writes */
+    const bool always = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_ALWAYS;
+    const bool lequal = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_LEQUAL;
+    const bool dwrite = (F & RF_LESS) ? true : rs->depth_write;
     phong_tri pt;
     pt.has_p = pl->off_position >= 0;
     pt.renorm = rs->renormalize;
