@@ -74,9 +74,9 @@ static sr_simd best_simd(void)
     __builtin_cpu_init();
     /* the 8-lane code also uses BMI2 and POPCNT, which every AVX2 CPU has;
      * checked anyway */
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt")
-               ? SR_SIMD_AVX2
-               : SR_SIMD_SSE2;
+    if (!(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt")))
+        return SR_SIMD_SSE2;
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") ? SR_SIMD_AVX512 : SR_SIMD_AVX2;
 #else
     return SR_SIMD_NONE;
 #endif
@@ -95,7 +95,7 @@ sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
     *out = NULL;
     sr_context_desc d = desc ? *desc : (sr_context_desc){0};
     if (d.threads < 0 || d.threads > 256) return SR_ERR_RANGE;
-    if ((unsigned)d.simd > SR_SIMD_AVX2) return SR_ERR_RANGE;
+    if ((unsigned)d.simd > SR_SIMD_AVX512) return SR_ERR_RANGE;
     if (d.spin_us < -1 || d.spin_us > 1000000) return SR_ERR_RANGE;
     sr_alloc_fn alloc = d.alloc ? d.alloc : default_alloc;
     sr_context *ctx = alloc(d.alloc_user, NULL, sizeof *ctx);

@@ -1,5 +1,6 @@
 /* lanes_begin.h: the vector operations of the lane templates for one width.
- * The includer defines SR__LANES_W (4: SSE2, 8: AVX2), includes this, then
+ * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, and 8 with
+ * SR__LANES_EVEX: AVX2 code on AVX-512 CPUs), includes this, then
  * its templates (shade_lanes.h is included here; raster_lanes.h, the
  * vertex stage's lanes in vertex.c), then lanes_end.h. Every operation is
  * one intrinsic with IEEE single-precision semantics (no FMA, no
@@ -59,10 +60,19 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
 #elif SR__LANES_W == 8
+#ifdef SR__LANES_EVEX
+/* the 8-lane code again for CPUs with AVX-512F/VL: the same intrinsics and
+ * the same IEEE operations, compiled with the AVX-512 register file (32
+ * vector registers instead of 16: far fewer spills) */
+#define PL(name) name##_8e
+#define PL_TARGET __attribute__((target("avx2,avx512f,avx512vl,bmi2,popcnt")))
+#define PL_FN static inline __attribute__((always_inline, target("avx2,avx512f,avx512vl,bmi2,popcnt")))
+#else
 #define PL(name) name##_8
-#define PL_W 8
 #define PL_TARGET __attribute__((target("avx2,bmi2,popcnt")))
 #define PL_FN static inline __attribute__((always_inline, target("avx2,bmi2,popcnt")))
+#endif
+#define PL_W 8
 #define PL_V __m256
 #define PL_I __m256i
 #define PL_ADD _mm256_add_ps

@@ -169,34 +169,27 @@ static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
 #include "lanes_end.h"
 
 #ifdef SR__AVX2
+/* The 8-lane rows, behind tables of entry points with the flags fixed
+ * (callable from baseline code): one table per 8-lane instance, AVX2, and
+ * the same code compiled for the AVX-512 register file (SR_SIMD_AVX512). */
+typedef uint64_t (*color_kernel)(const sr__tri *, sr_framebuffer *, int, int, int, int, bool, bool, bool, uint64_t *);
+typedef uint64_t (*phong_kernel)(const sr__raster_state *, const sr__tri *, int, int, int, int, uint64_t *,
+                                 sr__counters *);
+typedef struct lane_kernels {
+    color_kernel color[2][3]; /* [depth LESS with writes][constant, affine, perspective] */
+    phong_kernel phong[2][2]; /* [depth LESS with writes][affine, perspective] */
+} lane_kernels;
+
 #define SR__LANES_W 8
 #include "lanes_begin.h"
 #include "raster_lanes.h"
-/* entry points with the flags fixed, callable from baseline code */
-#define COLOR_ENTRY(name, flags)                                                                                  \
-    SR__NOINLINE PL_TARGET static uint64_t name(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0, int x1,  \
-                                                int y1, bool always, bool lequal, bool dwrite, uint64_t *tested)  \
-    {                                                                                                             \
-        return rows_color_8(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, tested, flags);                      \
-    }
-COLOR_ENTRY(rows_color_8_constant, RF_CONSTANT)
-COLOR_ENTRY(rows_color_8_affine, RF_COLOR)
-COLOR_ENTRY(rows_color_8_persp, RF_COLOR | RF_PERSPECTIVE)
-COLOR_ENTRY(rows_color_8_constant_less, RF_CONSTANT | RF_LESS)
-COLOR_ENTRY(rows_color_8_affine_less, RF_COLOR | RF_LESS)
-COLOR_ENTRY(rows_color_8_persp_less, RF_COLOR | RF_PERSPECTIVE | RF_LESS)
-#undef COLOR_ENTRY
-#define PHONG_ENTRY(name, flags)                                                                                  \
-    SR__NOINLINE PL_TARGET static uint64_t name(const sr__raster_state *rs, const sr__tri *tri, int x0, int y0, int x1, \
-                                                int y1, uint64_t *tested, sr__counters *c)                          \
-    {                                                                                                             \
-        return rows_phong_8(rs, tri, x0, y0, x1, y1, tested, c, flags);                                           \
-    }
-PHONG_ENTRY(rows_phong_8_persp, RF_PHONG | RF_GL | RF_PERSPECTIVE)
-PHONG_ENTRY(rows_phong_8_affine, RF_PHONG | RF_GL)
-PHONG_ENTRY(rows_phong_8_persp_less, RF_PHONG | RF_GL | RF_PERSPECTIVE | RF_LESS)
-PHONG_ENTRY(rows_phong_8_affine_less, RF_PHONG | RF_GL | RF_LESS)
-#undef PHONG_ENTRY
+#include "raster_entries.h"
+#include "lanes_end.h"
+#define SR__LANES_W 8
+#define SR__LANES_EVEX 1
+#include "lanes_begin.h"
+#include "raster_lanes.h"
+#include "raster_entries.h"
 #include "lanes_end.h"
 #endif
 #endif
@@ -224,16 +217,11 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
 #ifdef SR__SIMD
     if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
 #ifdef SR__AVX2
-        if (rs->simd >= SR_SIMD_AVX2 && !always && !lequal && dwrite)
-            passed = (F & RF_CONSTANT) ? rows_color_8_constant_less(tri, fb, x0, y0, x1, y1, false, false, true, &tested)
-                     : (F & RF_PERSPECTIVE)
-                         ? rows_color_8_persp_less(tri, fb, x0, y0, x1, y1, false, false, true, &tested)
-                         : rows_color_8_affine_less(tri, fb, x0, y0, x1, y1, false, false, true, &tested);
-        else if (rs->simd >= SR_SIMD_AVX2)
-            passed = (F & RF_CONSTANT)      ? rows_color_8_constant(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
-                     : (F & RF_PERSPECTIVE) ? rows_color_8_persp(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested)
-                                            : rows_color_8_affine(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);
-        else
+        if (rs->simd >= SR_SIMD_AVX2) {
+            const lane_kernels *kt = rs->simd >= SR_SIMD_AVX512 ? &kernels_8e : &kernels_8;
+            passed = kt->color[!always && !lequal && dwrite][(F & RF_CONSTANT) ? 0 : (F & RF_PERSPECTIVE) ? 2 : 1](
+                tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);
+        } else
 #endif
             passed = rows_color_4(tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested, F);
         raster_count(counts, tested, passed, nvar);
@@ -241,13 +229,11 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     }
     if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */
 #ifdef SR__AVX2
-        if (F & RF_AVX2)
-            passed = !always && !lequal && dwrite
-                         ? ((F & RF_PERSPECTIVE) ? rows_phong_8_persp_less(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
-                                                 : rows_phong_8_affine_less(rs, tri, x0, y0, x1, y1, &tested, &counts->shade))
-                         : ((F & RF_PERSPECTIVE) ? rows_phong_8_persp(rs, tri, x0, y0, x1, y1, &tested, &counts->shade)
-                                                 : rows_phong_8_affine(rs, tri, x0, y0, x1, y1, &tested, &counts->shade));
-        else
+        if (F & RF_AVX2) {
+            const lane_kernels *kt = rs->simd >= SR_SIMD_AVX512 ? &kernels_8e : &kernels_8;
+            passed = kt->phong[!always && !lequal && dwrite][(F & RF_PERSPECTIVE) ? 1 : 0](rs, tri, x0, y0, x1, y1,
+                                                                                         &tested, &counts->shade);
+        } else
 #endif
             passed = rows_phong_4(rs, tri, x0, y0, x1, y1, &tested, &counts->shade, F);
         counts->pixels_lit += passed;

@@ -137,6 +137,14 @@ static void vertex_screen_one(const sr__vertex_screen *scr, int i, const sr__vtx
 #undef vertex_lanes
 #undef lanes_snap
 #undef lanes_outcode
+#define SR__LANES_W 8
+#define SR__LANES_EVEX 1
+#include "lanes_begin.h"
+#include "vertex_lanes.h"
+#include "lanes_end.h"
+#undef vertex_lanes
+#undef lanes_snap
+#undef lanes_outcode
 #endif
 #endif
 
@@ -152,7 +160,9 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
         pl->off_position < 0 && pl->off_tangent < 0 && pl->off_uv < 0 && !s->shader.need_tangent &&
         !s->shader.model && s->mesh->normals) {
 #ifdef SR__AVX2
-        if (s->simd >= SR_SIMD_AVX2)
+        if (s->simd >= SR_SIMD_AVX512)
+            i = vertex_lanes_8e(s, begin, end, out, eye_out, valid, scr, c, lit);
+        else if (s->simd >= SR_SIMD_AVX2)
             i = vertex_lanes_8(s, begin, end, out, eye_out, valid, scr, c, lit);
         else
 #endif

@@ -457,7 +457,7 @@ static void test_draw_clear(void **state)
     const int counts[4] = {1, 2, 3, 8};
     int compared = 0;
     for (int k = 0; k < 4; k++)
-        for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX2; lv++)
+        for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX512; lv++)
             for (int fl = 0; fl < 2; fl++)
                 for (int e = 0; e < 2; e++) {
                     sr_context *ctx = NULL;
@@ -553,7 +553,7 @@ static void test_specialised_equals_general(void **state)
     for (int i = 0; i < NV; i++) col2[i] = sr_v4(col[i].z, col[i].x, 0.5f, 1);
     sr_mesh m2 = ts_mesh(NV, pos, nrm, col2, NV / 3, idx);
   /* every SIMD level the machine has: scalar, SSE2 (4 lanes), AVX2 (8) */
-  for (int level = SR_SIMD_NONE; level <= SR_SIMD_AVX2; level++) {
+  for (int level = SR_SIMD_NONE; level <= SR_SIMD_AVX512; level++) {
     sr_context *ctx = NULL;
     assert_int_equal(sr_context_create(&(sr_context_desc){.threads = 1, .simd = (sr_simd)level}, &ctx), SR_OK);
     if ((int)sr_context_simd(ctx) != level) {

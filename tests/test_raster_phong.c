@@ -23,8 +23,8 @@ enum { W = 101, H = 77, NR = 60 };
 
 typedef struct fixture {
     sr_context *ctx;
-    sr_context *level[SR_SIMD_AVX2 + 1]; /* per SIMD level; NULL: the CPU lacks it */
-    sr_framebuffer *lfb[SR_SIMD_AVX2 + 1][2]; /* its framebuffers: rgba8 only, float colour */
+    sr_context *level[SR_SIMD_AVX512 + 1]; /* per SIMD level; NULL: the CPU lacks it */
+    sr_framebuffer *lfb[SR_SIMD_AVX512 + 1][2]; /* its framebuffers: rgba8 only, float colour */
     sr_mesh *sphere;
     sr_mesh rnd;
     sr_vec3 pos[NR], nrm[NR];
@@ -87,7 +87,7 @@ static int setup(void **state)
     fixture *f = calloc(1, sizeof *f);
     if (!f) return -1;
     f->ctx = ts_context();
-    for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX2; lv++) {
+    for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX512; lv++) {
         if (sr_context_create(&(sr_context_desc){.threads = 1, .simd = (sr_simd)lv}, &f->level[lv]) != SR_OK) return -1;
         if ((int)sr_context_simd(f->level[lv]) != lv) {
             sr_context_destroy(f->level[lv]);
@@ -130,7 +130,7 @@ static int teardown(void **state)
 {
     fixture *f = *state;
     for (int i = 0; i < 4; i++) sr_framebuffer_destroy(f->fb[i]);
-    for (int lv = 0; lv <= SR_SIMD_AVX2; lv++) {
+    for (int lv = 0; lv <= SR_SIMD_AVX512; lv++) {
         sr_framebuffer_destroy(f->lfb[lv][0]);
         sr_framebuffer_destroy(f->lfb[lv][1]);
         sr_context_destroy(f->level[lv]);
@@ -222,7 +222,7 @@ static int check(fixture *f, const config *c)
     int bad = 0;
     char name[160];
     describe(c, name, sizeof name);
-    for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX2; lv++) {
+    for (int lv = SR_SIMD_NONE; lv <= SR_SIMD_AVX512; lv++) {
         if (!f->level[lv]) continue;
         sr_framebuffer *a = f->lfb[lv][0], *af = f->lfb[lv][1];
         render(f, f->level[lv], c, false, a, &st[0]);
@@ -366,7 +366,7 @@ static void test_gouraud_vertex_lanes(void **state)
                         if (projective && (spec != 0 || clamp)) continue;
                         config c = {.lights = lights, .spec = spec, .local_viewer = lv};
                         sr_stats ref[2], st[2];
-                        for (int lvl = SR_SIMD_NONE; lvl <= SR_SIMD_AVX2; lvl++) {
+                        for (int lvl = SR_SIMD_NONE; lvl <= SR_SIMD_AVX512; lvl++) {
                             if (!f->level[lvl]) continue;
                             for (int k = 0; k < 2; k++)
                                 render_gouraud(f, f->level[lvl], &c, clamp, projective, &rnd, f->lfb[lvl][k], &st[k]);
