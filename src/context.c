@@ -106,7 +106,11 @@ sr_result sr_context_create(const sr_context_desc *desc, sr_context **out)
     ctx->threads = d.threads ? d.threads : online_cores();
     sr_simd have = best_simd();
     ctx->simd = d.simd == SR_SIMD_AUTO || d.simd > have ? have : d.simd;
-    ctx->spin_us = d.spin_us == 0 ? 2000 : d.spin_us < 0 ? 0 : d.spin_us;
+    /* polling only pays while every thread has a core of its own: with
+     * more threads than cores a polling worker takes the core another one
+     * needs (measured: 3 threads on 2 cores, 4x slower frames) */
+    const int spin_default = ctx->threads <= online_cores() ? 2000 : 0;
+    ctx->spin_us = d.spin_us == 0 ? spin_default : d.spin_us < 0 ? 0 : d.spin_us;
     *out = ctx;
     return SR_OK;
 }

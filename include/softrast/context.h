@@ -48,7 +48,8 @@ typedef struct sr_context_desc {
                            microseconds: 0 = the default, 2000 (a draw hands
                            out three jobs in quick succession, and waking a
                            sleeping thread costs 0.1 to 3 ms on a virtual
-                           machine); -1 = sleep at once; at most 1000000.
+                           machine) when threads <= online cores, else no
+                           polling; -1 = sleep at once; at most 1000000.
                            Only CPU time and latency depend on it. */
 } sr_context_desc;
 
