@@ -153,12 +153,13 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
 {
     int i = begin;
 #ifdef SR__SIMD
-    /* the lanes model the common Gouraud plan: GL terms, the lit colour as
-     * the only varying, normals given */
+    /* the lanes model the common plans: Gouraud with the GL terms (the lit
+     * colour, normals given), Phong (normal and eye position), flat and
+     * constant (nothing); no tangents, uvs or vertex colours */
     const sr_plan *pl = &s->plan;
-    if (s->simd >= SR_SIMD_SSE2 && pl->vertex_lighting && pl->off_color >= 0 && pl->off_normal < 0 &&
-        pl->off_position < 0 && pl->off_tangent < 0 && pl->off_uv < 0 && !s->shader.need_tangent &&
-        !s->shader.model && s->mesh->normals) {
+    const bool lit_ok = pl->vertex_lighting ? pl->off_color >= 0 && !s->shader.model && s->mesh->normals
+                                            : pl->off_color < 0;
+    if (s->simd >= SR_SIMD_SSE2 && lit_ok && pl->off_tangent < 0 && pl->off_uv < 0 && !s->shader.need_tangent) {
 #ifdef SR__AVX2
         if (s->simd >= SR_SIMD_AVX512)
             i = vertex_lanes_8e(s, begin, end, out, eye_out, valid, scr, c, lit);

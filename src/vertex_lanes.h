@@ -1,5 +1,5 @@
-/* vertex_lanes.h: Gouraud vertices lit with the built-in GL terms, PL_W at
- * a time (vertex.c includes it between lanes_begin.h and lanes_end.h once
+/* vertex_lanes.h: vertices transformed (and for Gouraud lit with the
+ * built-in GL terms) PL_W at a time (vertex.c includes it between lanes_begin.h and lanes_end.h once
  * per width). Each lane runs vertex_one's expressions in the same order:
  * sr_mat4_mul_vec4's sums left to right, the normal matrix, the guarded
  * normalisation, shade_lanes.h's lighting (sr__shade_impl's bits), the
@@ -52,15 +52,20 @@ PL_FN PL_I lanes_outcode(PL_V x, PL_V y, PL_V z, PL_V w, float gx, float gy)
     return code;
 }
 
-/* Vertices [begin, end) for a plan whose only varying is the lit colour;
- * returns the first vertex not done (fewer than PL_W remain). */
+/* Vertices [begin, end) for a plan whose varyings are among the lit colour
+ * (GL terms), the normal and the eye position (vertex_run checks); returns
+ * the first vertex not done (fewer than PL_W remain). */
 PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, sr__vtx *out, sr_vec3 *eye_out,
                                   uint8_t *valid, const sr__vertex_screen *scr, sr__counters *c, uint64_t *lit)
 {
     const sr_mesh *m = s->mesh;
     const sr__shader *sh = &s->shader;
     const float *mv = s->modelview.m, *pj = s->projection.m, *nm = s->normal_matrix.m;
-    const int oc = s->plan.off_color;
+    const sr_plan *pl = &s->plan;
+    const int oc = pl->off_color, on = pl->off_normal, op = pl->off_position;
+    const bool light = pl->vertex_lighting; /* else: no colour varying (vertex_run checks) */
+    /* vertex_one transforms the normal when it lights or passes it on */
+    const bool want_n = m->normals && (light || on >= 0);
     lane_light cache[LANE_LIGHTS];
     for (int l = 0; l < sh->light_count && l < LANE_LIGHTS; l++) lane_light_load(&cache[l], &sh->lights[l]);
     const PL_V one = PL_SET1(1.0f), zero = PL_ZERO();
@@ -71,7 +76,7 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
         float px[PL_W], py[PL_W], pz[PL_W], nx[PL_W], ny[PL_W], nz[PL_W];
         for (int k = 0; k < PL_W; k++) {
             px[k] = m->positions[i + k].x, py[k] = m->positions[i + k].y, pz[k] = m->positions[i + k].z;
-            nx[k] = m->normals[i + k].x, ny[k] = m->normals[i + k].y, nz[k] = m->normals[i + k].z;
+            if (want_n) nx[k] = m->normals[i + k].x, ny[k] = m->normals[i + k].y, nz[k] = m->normals[i + k].z;
         }
         const PL_V x = PL_LOADU(px), y = PL_LOADU(py), z = PL_LOADU(pz);
 #define ROW4(M, r, a, b, cc, w)                                                                                    \
@@ -94,13 +99,19 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
         ok = PL_AND(ok, PL_GE(limit, PL_AND(cw, magnitude)));
         if (PL_MOVEMASK(ok) != PL_ALL) goto scalar;
         {
-            const PL_V ux = PL_LOADU(nx), uy = PL_LOADU(ny), uz = PL_LOADU(nz);
-            v3q N = {PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[0]), ux), PL_MUL(PL_SET1(nm[3]), uy)), PL_MUL(PL_SET1(nm[6]), uz)),
-                     PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[1]), ux), PL_MUL(PL_SET1(nm[4]), uy)), PL_MUL(PL_SET1(nm[7]), uz)),
-                     PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[2]), ux), PL_MUL(PL_SET1(nm[5]), uy)), PL_MUL(PL_SET1(nm[8]), uz))};
-            /* sr_vec3_normalize: zero where v.v <= 1e-30 (or NaN) */
-            const PL_V d = v3q_dot(N, N);
-            N = v3q_and(v3q_scale(N, PL_DIV(one, PL_SQRT(d))), PL_GT(d, PL_SET1(1e-30f)));
+            v3q N = {zero, zero, zero};
+            if (want_n) {
+                const PL_V ux = PL_LOADU(nx), uy = PL_LOADU(ny), uz = PL_LOADU(nz);
+                N = (v3q){
+                    PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[0]), ux), PL_MUL(PL_SET1(nm[3]), uy)), PL_MUL(PL_SET1(nm[6]), uz)),
+                    PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[1]), ux), PL_MUL(PL_SET1(nm[4]), uy)), PL_MUL(PL_SET1(nm[7]), uz)),
+                    PL_ADD(PL_ADD(PL_MUL(PL_SET1(nm[2]), ux), PL_MUL(PL_SET1(nm[5]), uy)), PL_MUL(PL_SET1(nm[8]), uz))};
+                /* sr_vec3_normalize: zero where v.v <= 1e-30 (or NaN) */
+                const PL_V d = v3q_dot(N, N);
+                N = v3q_and(v3q_scale(N, PL_DIV(one, PL_SQRT(d))), PL_GT(d, PL_SET1(1e-30f)));
+            }
+            v3q col = {zero, zero, zero};
+            if (light) {
             v3q V = view_inf;
             if (sh->local_viewer) {
                 const PL_V minus0 = PL_SET1(-0.0f);
@@ -108,7 +119,7 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
                 PL_V vok;
                 V = v3q_normalize(toward, view_inf, &vok);
             }
-            v3q col = v3q_set(sh->base);
+            col = v3q_set(sh->base);
             for (int l = 0; l < sh->light_count; l++) {
                 lane_light tmp;
                 const lane_light *ll = cache + l;
@@ -121,20 +132,22 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
             if (s->draw.clamp_vertex_colors)
                 col = (v3q){PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),
                             PL_MIN(PL_MAX(col.z, zero), one)};
-            float o[10][PL_W];
+            *lit += PL_W;
+            }
+            float o[13][PL_W];
             PL_STOREU(o[0], cx), PL_STOREU(o[1], cy), PL_STOREU(o[2], cz), PL_STOREU(o[3], cw);
             PL_STOREU(o[4], E.x), PL_STOREU(o[5], E.y), PL_STOREU(o[6], E.z);
             PL_STOREU(o[7], col.x), PL_STOREU(o[8], col.y), PL_STOREU(o[9], col.z);
+            PL_STOREU(o[10], N.x), PL_STOREU(o[11], N.y), PL_STOREU(o[12], N.z);
             for (int k = 0; k < PL_W; k++) {
                 sr__vtx *v = &out[i + k];
                 v->clip = sr_v4(o[0][k], o[1][k], o[2][k], o[3][k]);
                 eye_out[i + k] = sr_v3(o[4][k], o[5][k], o[6][k]);
                 valid[i + k] = 1;
-                v->var[oc] = o[7][k];
-                v->var[oc + 1] = o[8][k];
-                v->var[oc + 2] = o[9][k];
+                if (oc >= 0) v->var[oc] = o[7][k], v->var[oc + 1] = o[8][k], v->var[oc + 2] = o[9][k];
+                if (on >= 0) v->var[on] = o[10][k], v->var[on + 1] = o[11][k], v->var[on + 2] = o[12][k];
+                if (op >= 0) v->var[op] = o[4][k], v->var[op + 1] = o[5][k], v->var[op + 2] = o[6][k];
             }
-            *lit += PL_W;
             if (scr) {
                 int32_t code[PL_W], gcode[PL_W], sx[PL_W], sy[PL_W];
                 float sz[PL_W], siw[PL_W];

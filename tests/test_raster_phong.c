@@ -302,9 +302,11 @@ static void test_scenes_have_highlights(void **state)
  * shininess kinds, both viewers, clamped and unclamped vertex colours, a
  * projective model matrix (the lanes hand such groups back to the scalar
  * code) and a mesh with unusable positions (NaN, 1e30) among usable ones.
- * Vertex counts (345 and 60) are not multiples of 8: the tails run too. */
+ * Vertex counts (345 and 60) are not multiples of 8: the tails run too.
+ * Flat shading takes the transform-only lanes (Phong's are checked by the
+ * test above, against the general path). */
 static void render_gouraud(fixture *f, sr_context *ctx, const config *c, bool clamp, bool projective,
-                           const sr_mesh *rnd, sr_framebuffer *fb, sr_stats *total)
+                           const sr_mesh *rnd, sr_framebuffer *fb, sr_stats *total, sr_shading shading)
 {
     sr_light lights[6];
     int n = lights_for(c->lights, lights);
@@ -319,7 +321,7 @@ static void render_gouraud(fixture *f, sr_context *ctx, const config *c, bool cl
     if (c->spec == 2) m.specular = sr_v3(0, 0, 0);
     sr_mat4 model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.2f, -0.1f, -2.6f)), sr_mat4_rotate_y(0.4f));
     if (projective) model.m[3] = 0.05f; /* w = 1 + 0.05 x */
-    sr_draw_desc d = {.mesh = f->sphere, .material = &m, .shading = SR_SHADING_GOURAUD, .model = model,
+    sr_draw_desc d = {.mesh = f->sphere, .material = &m, .shading = shading, .model = model,
                       .clamp_vertex_colors = clamp, .cull = SR_CULL_BACK};
     sr_framebuffer_clear(fb, sr_v3(0.1f, 0.2f, 0.3f));
     memset(total, 0, sizeof *total);
@@ -362,19 +364,23 @@ static void test_gouraud_vertex_lanes(void **state)
         for (int spec = 0; spec < 3; spec++)
             for (int lv = 0; lv < 2; lv++)
                 for (int clamp = 0; clamp < 2; clamp++)
-                    for (int projective = 0; projective < 2; projective++) {
-                        if (projective && (spec != 0 || clamp)) continue;
+                    for (int projective = 0; projective < 4; projective++) {
+                        /* 2, 3: flat shading (the transform-only lanes), plain and projective */
+                        const sr_shading shading = projective >= 2 ? SR_SHADING_FLAT : SR_SHADING_GOURAUD;
+                        if ((projective & 1) && (spec != 0 || clamp)) continue;
+                        if (shading == SR_SHADING_FLAT && clamp) continue;
                         config c = {.lights = lights, .spec = spec, .local_viewer = lv};
                         sr_stats ref[2], st[2];
                         for (int lvl = SR_SIMD_NONE; lvl <= SR_SIMD_AVX512; lvl++) {
                             if (!f->level[lvl]) continue;
                             for (int k = 0; k < 2; k++)
-                                render_gouraud(f, f->level[lvl], &c, clamp, projective, &rnd, f->lfb[lvl][k], &st[k]);
+                                render_gouraud(f, f->level[lvl], &c, clamp, projective & 1, &rnd, f->lfb[lvl][k], &st[k],
+                                               shading);
                             if (lvl == SR_SIMD_NONE) {
                                 ref[0] = st[0], ref[1] = st[1];
                                 /* the scenes light something and reject the two bad vertices' triangles */
                                 assert_true(st[0].fragments_passed > 2000);
-                                assert_true(st[0].vertices_lit > 300);
+                                if (shading == SR_SHADING_GOURAUD) assert_true(st[0].vertices_lit > 300);
                                 assert_true(st[0].triangles_rejected == 2);
                                 assert_true(st[0].triangles_clipped > 4);
                                 assert_true(st[0].triangles_outside > 20);
