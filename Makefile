@@ -146,6 +146,7 @@ bench: $(BENCH_BIN)
 
 # ---- issue 9 (speed): bench_speed and the OSMesa side-by-side ----
 #   make bench-speed  [BENCH_ARGS=--quick]  softrast's speed table and curves into out/bench/
+#   make bench-figures  both, then copies their plots into docs/images/perf_*.png
 #   make bench-osmesa [BENCH_ARGS=--quick]  the reference scene through Mesa's OSMesa
 #       (llvmpipe, llvmpipe LP_NUM_THREADS=0, softpipe) measured beside ours; installs
 #       libosmesa6-dev with apt-get when root. Not part of `make bench`, which must
@@ -155,7 +156,7 @@ bench: $(BENCH_BIN)
 BENCH_SUPPORT := $(sort $(wildcard tests/bench/support/*.c))
 OSMESA_HEADER := /usr/include/GL/osmesa.h
 BENCH_ARGS ?=
-.PHONY: bench-speed bench-osmesa bench-profile deps-osmesa
+.PHONY: bench-speed bench-osmesa bench-profile bench-figures deps-osmesa
 
 $(BUILD)/bench/bench_speed: tests/bench/bench_speed.c $(BENCH_SUPPORT) $(STATIC)
 	@mkdir -p $(@D)
@@ -180,6 +181,14 @@ bench-osmesa: $(BUILD)/bench/bench_osmesa
 
 bench-profile:
 	tests/bench/profile_speed.sh out/bench
+
+# The figures of docs/performance.md, from fresh runs of both programs.
+bench-figures: bench-osmesa bench-speed
+	cp out/bench/speed_resolution.png docs/images/perf_resolution.png
+	cp out/bench/speed_triangles.png docs/images/perf_triangles.png
+	cp out/bench/speed_lights.png docs/images/perf_lights.png
+	cp out/bench/speed_threads.png docs/images/perf_threads.png
+	cp out/bench/osmesa_diff16_llvmpipe_gouraud.png docs/images/perf_diff16_llvmpipe_gouraud.png
 # ---- end issue 9 ----
 
 install: lib $(if $(CLI_SRC),$(CLI))
