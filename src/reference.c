@@ -372,6 +372,8 @@ sr_result sr_reference_draw(sr_context *ctx, sr_framebuffer *fb, const sr_scene 
         sr__free(ctx, s);
         return sr__error(ctx, SR_ERR_INVALID, "sr_reference_draw: the model-view or projection is not invertible");
     }
+    /* the draw's load op, as sr_draw: only once nothing can fail */
+    if (draw->clear) sr_framebuffer_clear(fb, draw->clear_color);
     const bool front_is_outward = !draw->front_cw;
     const sr_cull cull = draw->cull;
     const sr_depth_func df = draw->depth_func;

@@ -195,6 +195,32 @@ static void sphere_matches_formula(void **state)
     assert_int_equal((int)st.rays, W * H);
 }
 
+/* draw.clear: the reference clears first, like sr_draw: the same bytes as
+ * sr_framebuffer_clear then the draw, over a dirty framebuffer. */
+static void reference_clear(void **state)
+{
+    fixture *fx = *state;
+    sr_context *ctx = fx->ctx;
+    sr_framebuffer *fb = fx->fb, *ref = NULL;
+    assert_int_equal(sr_framebuffer_create(ctx, &(sr_framebuffer_desc){.width = W, .height = H, .float_color = true}, &ref),
+                     SR_OK);
+    sr_material m = test_material();
+    sr_draw_desc d = {.model = sr_mat4_translate(sr_v3((float)sphere_c.x, (float)sphere_c.y, (float)sphere_c.z)),
+                      .material = &m};
+    sr_shape shape = {.kind = SR_SHAPE_SPHERE, .radius = (float)sphere_r};
+    sr_framebuffer_clear(ref, sr_v3(0.2f, 0.4f, 0.6f));
+    assert_int_equal(sr_reference_draw(ctx, ref, &fx->sc, &d, &shape, NULL), SR_OK);
+    memset(fb->rgba8, 0x5a, (size_t)W * H * 4);
+    for (size_t i = 0; i < (size_t)W * H; i++) fb->depth[i] = 0.5f;
+    d.clear = true;
+    d.clear_color = sr_v3(0.2f, 0.4f, 0.6f);
+    assert_int_equal(sr_reference_draw(ctx, fb, &fx->sc, &d, &shape, NULL), SR_OK);
+    assert_memory_equal(fb->rgba8, ref->rgba8, (size_t)W * H * 4);
+    assert_memory_equal(fb->depth, ref->depth, (size_t)W * H * sizeof(float));
+    assert_memory_equal(fb->color, ref->color, (size_t)W * H * 3 * sizeof(float));
+    sr_framebuffer_destroy(ref);
+}
+
 /* The brightest reference pixel sits where the half vector of the point
  * light is the normal: a highlight exists and is where theory puts it. */
 static void sphere_highlight_position(void **state)
@@ -496,6 +522,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(sphere_matches_formula, fx_setup, fx_teardown),
         cmocka_unit_test_setup_teardown(sphere_highlight_position, fx_setup, fx_teardown),
+        cmocka_unit_test_setup_teardown(reference_clear, fx_setup, fx_teardown),
         cmocka_unit_test_setup_teardown(torus_depth_matches_sphere_tracing, fx_setup, fx_teardown),
         cmocka_unit_test_setup_teardown(plane_and_cylinder, fx_setup, fx_teardown),
         cmocka_unit_test_setup_teardown(depth_test_between_shapes, fx_setup, fx_teardown),

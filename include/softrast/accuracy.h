@@ -73,7 +73,8 @@ typedef struct sr_reference_stats {
  * the colour written clamped to [0,1] into fb->color (when present) and as
  * sr_unorm8 into fb->rgba8, and the depth into fb->depth, exactly as
  * raster.c writes a fragment. So coverage can be read from the depth buffer
- * (depth > 0 after sr_framebuffer_clear).
+ * (depth > 0 after sr_framebuffer_clear). draw->clear clears first, as in
+ * sr_draw.
  * Errors (nothing drawn): SR_ERR_NULL (ctx, fb, scene, draw, shape),
  * SR_ERR_INVALID (fb from another context, unknown shape kind, the
  * projection or model-view not invertible, and every sr_draw validation of
