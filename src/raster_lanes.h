@@ -31,10 +31,10 @@ PL_FN PL_I lanes_unorm8(PL_V c)
 }
 
 /* ---- coverage by groups of PL_W pixels ----
- * A group is PL_W pixels of one row starting at a multiple of PL_W, so it
- * never leaves its tile (tiles are multiples of 64 pixels wide): the lanes a
- * group does not cover are written back with their old values, and no other
- * thread touches them. For a triangle whose edge functions fit in 32 bits
+ * A group is PL_W pixels of one row starting at a multiple of PL_W; it
+ * never leaves its row, so never its tile (tiles are strips of rows): the
+ * lanes a group does not cover are written back with their old values, and
+ * no other thread touches them. For a triangle whose edge functions fit in 32 bits
  * over its rectangle (every triangle up to ~180 pixels across), the three
  * edge values of a group's lanes are stepped by integer adds, PL_W A_i to
  * the next group and B_i to the next row: exact, so coverage is the scalar

@@ -150,9 +150,11 @@ typedef struct sr_draw_desc {
     bool clear;               /* first clear the framebuffer to clear_color
                                  (and depth to far): the bytes of
                                  sr_framebuffer_clear then sr_draw, but each
-                                 tile is cleared just before it is drawn, so
-                                 the clear happens in cache (a render pass
-                                 "load op"). Not done when the draw fails. */
+                                 tile (a strip of rows) is cleared just
+                                 before it is drawn, so the clear happens in
+                                 cache (a render pass "load op"). Not done
+                                 when the draw fails. sr_reference_draw
+                                 honours it too. */
     sr_vec3 clear_color;
     const sr_probe *probe;    /* when set, the draw touches ONLY pixel
                                  (probe->x, probe->y) and reports every
