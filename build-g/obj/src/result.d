@@ -1,2 +1,0 @@
-build-g/obj/src/result.o: src/result.c include/softrast/result.h
-include/softrast/result.h:
