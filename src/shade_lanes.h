@@ -75,7 +75,16 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, int lanes)
         /* a power of two (GL's usual 8, 16, 32, ...): the scalar loop only
          * squares, then multiplies 1 by the last square, exactly */
         r = base;
-        for (int e = p; e > 1; e >>= 1) r = PL_ANDNOT(PL_LT(PL_MUL(r, r), tiny), PL_MUL(r, r));
+#define SQUARE(r) (r) = PL_ANDNOT(PL_LT(PL_MUL(r, r), tiny), PL_MUL(r, r))
+        /* the usual exponents unrolled (the same squarings) */
+        switch (p) {
+        case 16: SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r); break;
+        case 32: SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r); break;
+        case 64: SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r); break;
+        default:
+            for (int e = p; e > 1; e >>= 1) SQUARE(r);
+        }
+#undef SQUARE
     } else if (p >= 0) {
         r = PL_SET1(1.0f);
         PL_V b = base;

@@ -165,6 +165,8 @@ static void render(fixture *f, sr_context *ctx, const config *c, bool general, s
                       .shininess = 32};
     if (c->spec == 1) m1.shininess = 7.3f;
     if (c->spec == 2) m1.specular = sr_v3(0, 0, 0);
+    if (c->spec == 3) m1.shininess = 16; /* the unrolled powers */
+    if (c->spec == 4) m1.shininess = 64;
     sr_material m2 = m1;
     m2.diffuse = sr_v3(0.2f, 0.6f, 0.9f), m2.emission = sr_v3(0.02f, 0, 0), m2.shininess = c->spec == 1 ? 3.5f : 5;
     sr_draw_desc d = {.mesh = f->sphere, .material = &m1, .shading = SR_SHADING_PHONG,
@@ -252,7 +254,7 @@ static void test_phong_specialised_equals_general(void **state)
     fixture *f = *state;
     int failures = 0, scenes = 0;
     for (int lights = 0; lights < L_COUNT; lights++)
-        for (int spec = 0; spec < 3; spec++)
+        for (int spec = 0; spec < 5; spec++)
             for (int proj = 0; proj < 2; proj++)
                 for (int lv = 0; lv < 2; lv++)
                     for (int nr = 0; nr < 2; nr++) {
