@@ -318,6 +318,17 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
     uint32_t out[PL_W];
     PL_STOREUI(out, px);
     const size_t width = (size_t)fb->width;
+#if PL_W == 8
+    if (lanes == PL_ALL && !fb->color) {
+        /* pixel indices in int32 lanes (y * width + x < 2^30:
+         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then 8 plain stores */
+        int32_t at32[8];
+        PL_STOREUI(at32, PL_ADDI(_mm256_mullo_epi32(PL_LOADUI(ys), PL_SET1I(fb->width)), PL_LOADUI(xs)));
+        uint32_t *dst = (uint32_t *)(void *)fb->rgba8;
+        for (int i = 0; i < 8; i++) memcpy(dst + at32[i], &out[i], 4);
+        return;
+    }
+#endif
     size_t at[PL_W];
     for (int i = 0; i < PL_W; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
     if (lanes == PL_ALL) {
