@@ -168,9 +168,8 @@ static void geo_chunk_run(void *arg, int c)
              * setup's own test on the snapped area, inline (most triangles
              * of a closed mesh end here) */
             const sr__svtx *a = &screen[ia], *b = &screen[ib], *cc = &screen[ic];
-            const int64_t area2 = (b->X - a->X) * (cc->Y - a->Y) - (b->Y - a->Y) * (cc->X - a->X);
-            const bool front = (area2 < 0) != front_cw;
-            if (area2 != 0 && ((cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front))) {
+            const int64_t area2 = sr__snapped_area2(a->X, a->Y, b->X, b->Y, cc->X, cc->Y);
+            if (area2 != 0 && sr__culled(area2, cull, front_cw)) {
                 st->triangles_culled++;
                 continue;
             }

@@ -247,6 +247,20 @@ static inline void sr__write_pixel(sr_framebuffer *fb, size_t idx, sr_vec3 c)
     }
 }
 
+/* Twice the signed area of three snapped vertices, and whether cull drops
+ * a triangle of that area (y points down: a negative area is
+ * counter-clockwise as the viewer sees it, the default front face). The
+ * one test setup.c and draw.c's early cull share, so both agree. */
+static inline int64_t sr__snapped_area2(int64_t x0, int64_t y0, int64_t x1, int64_t y1, int64_t x2, int64_t y2)
+{
+    return (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+}
+static inline bool sr__culled(int64_t area2, sr_cull cull, bool front_cw)
+{
+    const bool front = (area2 < 0) != front_cw;
+    return (cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front);
+}
+
 /* setup.c: 0 on success, else the reason the triangle produced nothing. */
 enum { SR__SETUP_OK = 0, SR__SETUP_CULLED, SR__SETUP_DEGENERATE, SR__SETUP_EMPTY };
 /* s0..s2: the vertices' sr__project (same order as v0..v2). */

@@ -279,9 +279,7 @@ static bool project(const sr__draw_setup *s, const sr__vtx *const *v, int n, int
                  (f->c[i].Y - f->c[0].Y) * (f->c[i + 1].X - f->c[0].X);
     *culled = false;
     if (area2 == 0) return false;
-    bool front = (area2 < 0) != s->front_cw; /* y down: negative is CCW */
-    sr_cull cull = s->draw.cull;
-    if ((cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front)) {
+    if (sr__culled(area2, s->draw.cull, s->front_cw)) {
         *culled = true;
         return false;
     }

@@ -23,12 +23,9 @@ int sr__setup_triangle(const sr__vtx *v0, const sr__vtx *v1, const sr__vtx *v2, 
     const sr__vtx *v[3] = {v0, v1, v2};
     const int64_t X[3] = {s0->X, s1->X, s2->X}, Y[3] = {s0->Y, s1->Y, s2->Y};
     const float z[3] = {s0->z, s1->z, s2->z}, q[3] = {s0->iw, s1->iw, s2->iw};
-    int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+    int64_t area2 = sr__snapped_area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
     if (area2 == 0) return SR__SETUP_DEGENERATE;
-    /* y points down, so a positive area is clockwise as the viewer sees
-     * it; the default front face is counter-clockwise: negative area */
-    bool front = (area2 < 0) != front_cw;
-    if ((cull == SR_CULL_BACK && !front) || (cull == SR_CULL_FRONT && front)) return SR__SETUP_CULLED;
+    if (sr__culled(area2, cull, front_cw)) return SR__SETUP_CULLED;
     int i1 = 1, i2 = 2;
     t->swapped = area2 < 0;
     if (area2 < 0) { /* make the orientation positive; keep vertex 0 first */

@@ -10,7 +10,6 @@
  * 3x3) and are renormalised; a zero normal stays zero (lit by ambient only).
  */
 #include "vertex.h"
-#include "shade_inline.h"
 #include "simd.h"
 
 /* Orthonormal tangent for a unit normal (Duff et al. 2017, pbrt-v4
