@@ -76,7 +76,10 @@ static sr_simd best_simd(void)
      * checked anyway */
     if (!(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt")))
         return SR_SIMD_SSE2;
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") ? SR_SIMD_AVX512 : SR_SIMD_AVX2;
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                   __builtin_cpu_supports("avx512dq")
+               ? SR_SIMD_AVX512
+               : SR_SIMD_AVX2;
 #else
     return SR_SIMD_NONE;
 #endif

@@ -1,10 +1,10 @@
 /* lanes_begin.h: the vector operations of the lane templates for one width.
- * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, and 8 with
- * SR__LANES_EVEX: AVX2 code on AVX-512 CPUs), includes this, then
- * its templates (shade_lanes.h is included here; raster_lanes.h, the
- * vertex stage's lanes in vertex.c), then lanes_end.h. Every operation is
- * one intrinsic with IEEE single-precision semantics (no FMA, no
- * approximations), so each width computes the scalar code's exact bits. */
+ * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, 16: AVX-512),
+ * includes this, then its templates (shade_lanes.h is included here;
+ * raster_lanes.h, the vertex stage's lanes in vertex.c), then lanes_end.h.
+ * Every arithmetic operation is one intrinsic with IEEE single-precision
+ * semantics (no FMA, no approximations), so each width computes the scalar
+ * code's exact bits. */
 #include "simd.h"
 #ifndef SOFTRAST_LANES_ONCE
 #define SOFTRAST_LANES_ONCE
@@ -60,18 +60,9 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
 #elif SR__LANES_W == 8
-#ifdef SR__LANES_EVEX
-/* the 8-lane code again for CPUs with AVX-512F/VL: the same intrinsics and
- * the same IEEE operations, compiled with the AVX-512 register file (32
- * vector registers instead of 16: far fewer spills) */
-#define PL(name) name##_8e
-#define PL_TARGET __attribute__((target("avx2,avx512f,avx512vl,bmi2,popcnt")))
-#define PL_FN static inline __attribute__((always_inline, target("avx2,avx512f,avx512vl,bmi2,popcnt")))
-#else
 #define PL(name) name##_8
 #define PL_TARGET __attribute__((target("avx2,bmi2,popcnt")))
 #define PL_FN static inline __attribute__((always_inline, target("avx2,bmi2,popcnt")))
-#endif
 #define PL_W 8
 #define PL_V __m256
 #define PL_I __m256i
@@ -114,7 +105,62 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
+#define PL_MULLOI _mm256_mullo_epi32
+#elif SR__LANES_W == 16
+/* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ). The templates' masks
+ * are vectors (all-ones or all-zero lanes), as at the other widths: the
+ * compares go through a k-mask and back (vpmovm2d), the selects and
+ * movemask read the lanes' sign bits as blendvps and movmskps do. */
+#define PL(name) name##_16
+#define PL_TARGETS "avx2,avx512f,avx512vl,avx512dq,bmi2,popcnt"
+#define PL_TARGET __attribute__((target(PL_TARGETS)))
+#define PL_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
+#define PL_W 16
+#define PL_V __m512
+#define PL_I __m512i
+#define PL_ADD _mm512_add_ps
+#define PL_SUB _mm512_sub_ps
+#define PL_MUL _mm512_mul_ps
+#define PL_DIV _mm512_div_ps
+#define PL_SQRT _mm512_sqrt_ps
+#define PL_MIN _mm512_min_ps
+#define PL_MAX _mm512_max_ps
+#define PL_AND _mm512_and_ps
+#define PL_ANDNOT _mm512_andnot_ps
+#define PL_OR _mm512_or_ps
+#define PL_XOR _mm512_xor_ps
+#define PL_KTOV(k) _mm512_castsi512_ps(_mm512_movm_epi32(k))
+#define PL_VTOK(m) _mm512_movepi32_mask(_mm512_castps_si512(m))
+/* the ordered predicates: false on NaN, as cmpltps and friends */
+#define PL_GT(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_GT_OQ))
+#define PL_LT(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ))
+#define PL_GE(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_GE_OQ))
+#define PL_EQ(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ))
+#define PL_SET1 _mm512_set1_ps
+#define PL_ZERO _mm512_setzero_ps
+#define PL_MOVEMASK(m) ((int)PL_VTOK(m))
+#define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m)))
+#define PL_LOADU _mm512_loadu_ps
+#define PL_STOREU _mm512_storeu_ps
+#define PL_ITOF _mm512_cvtepi32_ps
+#define PL_FTOI _mm512_cvttps_epi32
+#define PL_SET1I _mm512_set1_epi32
+#define PL_SLLI _mm512_slli_epi32
+#define PL_ORI _mm512_or_si512
+#define PL_ANDI _mm512_and_si512
+#define PL_F2I _mm512_castps_si512
+#define PL_I2F _mm512_castsi512_ps
+#define PL_ADDI _mm512_add_epi32
+#define PL_LTI(a, b) _mm512_movm_epi32(_mm512_cmplt_epi32_mask(a, b))
+#define PL_GTI(a, b) _mm512_movm_epi32(_mm512_cmpgt_epi32_mask(a, b))
+#define PL_SEL(m, a, b) _mm512_mask_blend_ps(PL_VTOK(m), b, a)
+#define PL_SUBI _mm512_sub_epi32
+#define PL_ANDNOTI _mm512_andnot_si512
+#define PL_LOADUI(p) _mm512_loadu_si512((const void *)(p))
+#define PL_STOREUI(p, v) _mm512_storeu_si512((void *)(p), v)
+#define PL_IOTA _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
+#define PL_MULLOI _mm512_mullo_epi32
 #else
-#error "SR__LANES_W must be 4 or 8"
+#error "SR__LANES_W must be 4, 8 or 16"
 #endif
 #include "shade_lanes.h"

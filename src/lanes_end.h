@@ -2,11 +2,13 @@
  * next width can be included. */
 #undef PL
 #undef SR__LANES_W
-#undef SR__LANES_EVEX
 #undef PL_ALL
 #undef PL_W
 #undef PL_FN
 #undef PL_TARGET
+#undef PL_TARGETS
+#undef PL_KTOV
+#undef PL_VTOK
 #undef PL_V
 #undef PL_I
 #undef PL_ADD
@@ -47,6 +49,7 @@
 #undef PL_LOADUI
 #undef PL_STOREUI
 #undef PL_IOTA
+#undef PL_MULLOI
 
 #undef v3q
 #undef v3q_set

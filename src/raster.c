@@ -161,7 +161,8 @@ static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
 #ifdef SR__SIMD
 /* ---- Phong with the built-in GL terms, several pixels at a time ----
  * raster_lanes.h, instantiated here for SSE2 (4 lanes, always available on
- * x86-64) and, where the compiler can target it, AVX2 (8 lanes); the
+ * x86-64) and, where the compiler can target them, AVX2 (8 lanes) and
+ * AVX-512 (16 lanes); the
  * context's SIMD level (context.h) chooses at run time. */
 #define SR__LANES_W 4
 #include "lanes_begin.h"
@@ -169,9 +170,9 @@ static inline bool row_span(const sr__tri *t, int y, int *xa, int *xb)
 #include "lanes_end.h"
 
 #ifdef SR__AVX2
-/* The 8-lane rows, behind tables of entry points with the flags fixed
- * (callable from baseline code): one table per 8-lane instance, AVX2, and
- * the same code compiled for the AVX-512 register file (SR_SIMD_AVX512). */
+/* The wider rows, behind tables of entry points with the flags fixed
+ * (callable from baseline code): 8 lanes for AVX2, 16 for AVX-512
+ * (SR_SIMD_AVX512). */
 typedef uint64_t (*color_kernel)(const sr__tri *, sr_framebuffer *, int, int, int, int, bool, bool, bool, uint64_t *);
 typedef uint64_t (*phong_kernel)(const sr__raster_state *, const sr__tri *, int, int, int, int, uint64_t *,
                                  sr__counters *);
@@ -185,8 +186,7 @@ typedef struct lane_kernels {
 #include "raster_lanes.h"
 #include "raster_entries.h"
 #include "lanes_end.h"
-#define SR__LANES_W 8
-#define SR__LANES_EVEX 1
+#define SR__LANES_W 16
 #include "lanes_begin.h"
 #include "raster_lanes.h"
 #include "raster_entries.h"
@@ -218,7 +218,7 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     if ((F & RF_SIMD) && !(F & RF_PHONG) && !fb->color && rs->simd >= SR_SIMD_SSE2) {
 #ifdef SR__AVX2
         if (rs->simd >= SR_SIMD_AVX2) {
-            const lane_kernels *kt = rs->simd >= SR_SIMD_AVX512 ? &kernels_8e : &kernels_8;
+            const lane_kernels *kt = rs->simd >= SR_SIMD_AVX512 ? &kernels_16 : &kernels_8;
             passed = kt->color[!always && !lequal && dwrite][(F & RF_CONSTANT) ? 0 : (F & RF_PERSPECTIVE) ? 2 : 1](
                 tri, fb, x0, y0, x1, y1, always, lequal, dwrite, &tested);
         } else
@@ -230,7 +230,7 @@ SR__INLINE void raster_impl(const sr__raster_state *rs, const sr__tri *tri, int 
     if ((F & RF_SIMD) && (F & RF_PHONG) && rs->simd >= SR_SIMD_SSE2) { /* writes the float target too */
 #ifdef SR__AVX2
         if (F & RF_AVX2) {
-            const lane_kernels *kt = rs->simd >= SR_SIMD_AVX512 ? &kernels_8e : &kernels_8;
+            const lane_kernels *kt = rs->simd >= SR_SIMD_AVX512 ? &kernels_16 : &kernels_8;
             passed = kt->phong[!always && !lequal && dwrite][(F & RF_PERSPECTIVE) ? 1 : 0](rs, tri, x0, y0, x1, y1,
                                                                                          &tested, &counts->shade);
         } else

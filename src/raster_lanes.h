@@ -318,14 +318,14 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
     uint32_t out[PL_W];
     PL_STOREUI(out, px);
     const size_t width = (size_t)fb->width;
-#if PL_W == 8
+#ifdef PL_MULLOI
     if (lanes == PL_ALL && !fb->color) {
         /* pixel indices in int32 lanes (y * width + x < 2^30:
-         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then 8 plain stores */
-        int32_t at32[8];
-        PL_STOREUI(at32, PL_ADDI(_mm256_mullo_epi32(PL_LOADUI(ys), PL_SET1I(fb->width)), PL_LOADUI(xs)));
+         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
+        int32_t at32[PL_W];
+        PL_STOREUI(at32, PL_ADDI(PL_MULLOI(PL_LOADUI(ys), PL_SET1I(fb->width)), PL_LOADUI(xs)));
         uint32_t *dst = (uint32_t *)(void *)fb->rgba8;
-        for (int i = 0; i < 8; i++) memcpy(dst + at32[i], &out[i], 4);
+        for (int i = 0; i < PL_W; i++) memcpy(dst + at32[i], &out[i], 4);
         return;
     }
 #endif
@@ -391,7 +391,11 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phon
         PL_STOREUI(q->x + q->n, PL_ADDI(PL_SET1I(x), PL_IOTA));
         q->n += PL_W;
     } else {
-#if PL_W == 8
+#if PL_W == 16
+        /* the passing lanes' x compressed to the front (vpcompressd) */
+        PL_STOREUI(q->x + q->n, _mm512_maskz_compress_epi32((__mmask16)mask, PL_ADDI(PL_SET1I(x), PL_IOTA)));
+        q->n += (int)PL_COUNT(mask);
+#elif PL_W == 8
         /* compress the passing lanes' x to the front: the lane numbers of
          * the set bits, by pext over a byte per lane, then one permute
          * (the stores past them land in the queue's spare half) */

@@ -136,8 +136,7 @@ static void vertex_screen_one(const sr__vertex_screen *scr, int i, const sr__vtx
 #undef vertex_lanes
 #undef lanes_snap
 #undef lanes_outcode
-#define SR__LANES_W 8
-#define SR__LANES_EVEX 1
+#define SR__LANES_W 16
 #include "lanes_begin.h"
 #include "vertex_lanes.h"
 #include "lanes_end.h"
@@ -161,7 +160,7 @@ void sr__vertex_run(const sr__draw_setup *s, int begin, int end, sr__vtx *out, s
     if (s->simd >= SR_SIMD_SSE2 && lit_ok && pl->off_tangent < 0 && pl->off_uv < 0 && !s->shader.need_tangent) {
 #ifdef SR__AVX2
         if (s->simd >= SR_SIMD_AVX512)
-            i = vertex_lanes_8e(s, begin, end, out, eye_out, valid, scr, c, lit);
+            i = vertex_lanes_16(s, begin, end, out, eye_out, valid, scr, c, lit);
         else if (s->simd >= SR_SIMD_AVX2)
             i = vertex_lanes_8(s, begin, end, out, eye_out, valid, scr, c, lit);
         else

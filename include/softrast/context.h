@@ -31,9 +31,9 @@ typedef enum sr_simd {
     SR_SIMD_NONE,       /* scalar loops only */
     SR_SIMD_SSE2,       /* at most 4 lanes (SSE2, the x86-64 baseline) */
     SR_SIMD_AVX2,       /* at most 8 lanes (AVX2 with BMI2 and POPCNT, when the CPU has them) */
-    SR_SIMD_AVX512      /* the 8-lane code compiled for the AVX-512 register
-                           file (AVX-512F/VL CPUs): 32 vector registers, the
-                           same operations and bytes */
+    SR_SIMD_AVX512      /* at most 16 lanes (AVX-512F/VL/DQ CPUs): the pixel
+                           loops and the vertex stage in the 512-bit
+                           registers, the same operations and bytes */
 } sr_simd;
 
 typedef struct sr_context_desc {
