@@ -14,6 +14,7 @@
 #define rows_phong_simd PL(rows_phong)
 #define phong_queue PL(phong_queue)
 #define phong_group PL(phong_group)
+#define phong_append PL(phong_append)
 #define cover PL(cover)
 #define cover_init PL(cover_init)
 #define edge_mask PL(edge_mask)
@@ -259,12 +260,12 @@ typedef struct phong_tri {
     lane_light cache[LANE_LIGHTS];
 } phong_tri;
 
-/* Shades the queued pixels (xs[i], ys[i]) for the lanes of `lanes` and
+/* Shades the queued pixels (x, y of lane i) for the lanes of `lanes` and
  * writes them: the varyings of raster_impl, shade_pixel's normal, the
  * lights, the output of sr__write_pixel. Every value is a function of the
  * pixel alone, so gathering pixels of different rows into one batch
  * changes no bit. */
-PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const int *xs, const int *ys, int lanes,
+PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi, PL_I yi, int lanes,
                             sr__counters *c, const unsigned F)
 {
     const sr__shader *sh = rs->shader;
@@ -272,8 +273,8 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), half = PL_SET1(0.5f);
     const unsigned npass = PL_COUNT(lanes);
     /* dx and dy exactly as the scalar loop forms them, then the planes */
-    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(PL_LOADUI(xs)), half), pt->ox);
-    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(PL_LOADUI(ys)), half), pt->oy);
+    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), pt->ox);
+    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), pt->oy);
     PL_V b1 = PL_ADD(PL_ADD(pt->m10, PL_MUL(pt->m1y, dy)), PL_MUL(pt->m1x, dx));
     PL_V b2 = PL_ADD(PL_ADD(pt->m20, PL_MUL(pt->m2y, dy)), PL_MUL(pt->m2x, dx));
     if (F & RF_PERSPECTIVE) {
@@ -318,17 +319,38 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
     uint32_t out[PL_W];
     PL_STOREUI(out, px);
     const size_t width = (size_t)fb->width;
-#ifdef PL_MULLOI
+#if PL_W == 16
+    if (lanes == PL_ALL && !fb->color) {
+        /* pixel indices in int32 lanes (y * width + x < 2^30:
+         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then 16 plain stores,
+         * written out: as a loop, GCC makes it one vpscatterdd, which is
+         * slower here */
+        const PL_I at = PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi);
+        uint8_t *dst = fb->rgba8;
+#define PUT(a, p, i)                                                                                                   do {                                                                                                                   const uint32_t v_ = (uint32_t)_mm_extract_epi32(p, i);                                                             memcpy(dst + (size_t)(uint32_t)_mm_extract_epi32(a, i) * 4, &v_, 4);                                           } while (0)
+#define QUAD(j)                                                                                                        do {                                                                                                                   const __m128i a_ = _mm512_extracti32x4_epi32(at, j), p_ = _mm512_extracti32x4_epi32(px, j);                        PUT(a_, p_, 0); PUT(a_, p_, 1); PUT(a_, p_, 2); PUT(a_, p_, 3);                                                } while (0)
+        QUAD(0);
+        QUAD(1);
+        QUAD(2);
+        QUAD(3);
+#undef QUAD
+#undef PUT
+        return;
+    }
+#elif defined PL_MULLOI
     if (lanes == PL_ALL && !fb->color) {
         /* pixel indices in int32 lanes (y * width + x < 2^30:
          * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
         int32_t at32[PL_W];
-        PL_STOREUI(at32, PL_ADDI(PL_MULLOI(PL_LOADUI(ys), PL_SET1I(fb->width)), PL_LOADUI(xs)));
+        PL_STOREUI(at32, PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi));
         uint32_t *dst = (uint32_t *)(void *)fb->rgba8;
         for (int i = 0; i < PL_W; i++) memcpy(dst + at32[i], &out[i], 4);
         return;
     }
 #endif
+    int32_t xs[PL_W], ys[PL_W];
+    PL_STOREUI(xs, xi);
+    PL_STOREUI(ys, yi);
     size_t at[PL_W];
     for (int i = 0; i < PL_W; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
     if (lanes == PL_ALL) {
@@ -348,10 +370,78 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, const in
 
 /* The Phong queue: pixels that passed the depth test, shaded PL_W at a
  * time whatever row they come from, so the lanes stay full on the short
- * rows of small triangles. At most (PL_W - 1) + PL_W entries. */
+ * rows of small triangles. With 16 lanes it lives in two registers (an
+ * append is a compress and two permutes: no store the batch's load would
+ * have to wait for); narrower, in memory, at most (PL_W - 1) + PL_W
+ * entries. */
+#if PL_W == 16
+typedef struct phong_queue {
+    PL_I x, y;
+    int n;
+} phong_queue;
+#else
 typedef struct phong_queue {
     int x[2 * PL_W], y[2 * PL_W], n;
 } phong_queue;
+#endif
+
+/* Appends lanes `mask` of row y (x + i in lane i) and returns true when
+ * the queue holds a full batch, which it then leaves in *bx, *by. */
+PL_FN bool phong_append(phong_queue *q, int x, int y, int mask, PL_I *bx, PL_I *by)
+{
+    const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
+    const int k = (int)PL_COUNT(mask);
+#if PL_W == 16
+    /* the new lanes packed to the front, then moved to slots n.. of the
+     * queue; what does not fit starts the next queue */
+    const PL_I packed = _mm512_maskz_compress_epi32((__mmask16)mask, xv);
+    const PL_I shift = PL_SUBI(PL_IOTA, PL_SET1I(q->n)); /* lane p takes packed[p - n] (mod 16) */
+    const __mmask16 at_n = (__mmask16)(0xffffu << q->n);
+    const PL_I yv = PL_SET1I(y);
+    const PL_I qx = _mm512_mask_permutexvar_epi32(q->x, at_n, shift, packed);
+    const PL_I qy = _mm512_mask_mov_epi32(q->y, at_n, yv);
+    q->n += k;
+    if (q->n < PL_W) {
+        q->x = qx, q->y = qy;
+        return false;
+    }
+    *bx = qx, *by = qy;
+    q->n -= PL_W;
+    q->x = _mm512_permutexvar_epi32(shift, packed); /* lanes p < n: packed[p + 16 - n_old] */
+    q->y = yv;
+    return true;
+#else
+    /* every slot this group can fill gets y in one store, x lane by lane
+     * (or in one store) */
+    PL_STOREUI(q->y + q->n, PL_SET1I(y));
+    if (mask == PL_ALL) {
+        PL_STOREUI(q->x + q->n, xv);
+    } else {
+#if PL_W == 8
+        /* compress the passing lanes' x to the front: the lane numbers of
+         * the set bits, by pext over a byte per lane, then one permute
+         * (the stores past them land in the queue's spare half) */
+        const uint64_t spread = _pdep_u64((unsigned)mask, 0x0101010101010101ull) * 0xffu;
+        const uint64_t order = _pext_u64(0x0706050403020100ull, spread);
+        const __m256i idx = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128((long long)order));
+        PL_STOREUI(q->x + q->n, _mm256_permutevar8x32_epi32(xv, idx));
+#else
+        int qn = q->n;
+#define APPEND(i) q->x[qn] = x + (i), qn += mask >> (i) & 1
+        APPEND(0), APPEND(1), APPEND(2), APPEND(3);
+#undef APPEND
+#endif
+    }
+    q->n += k;
+    if (q->n < PL_W) return false;
+    *bx = PL_LOADUI(q->x);
+    *by = PL_LOADUI(q->y);
+    q->n -= PL_W;
+    PL_STOREUI(q->x, PL_LOADUI(q->x + PL_W));
+    PL_STOREUI(q->y, PL_LOADUI(q->y + PL_W));
+    return true;
+#endif
+}
 
 /* One group of row y at x (x + 1/2 + i in cx; depth points at pixel x,
  * n lanes exist): the depth test of the lanes of `inside`, the depth write,
@@ -384,40 +474,8 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phon
         PL_STOREU(dp, PL_SEL(pass, z, stored));
         if (n < PL_W) memcpy(depth, tmpd, (size_t)n * sizeof(float));
     }
-    /* append the passing lanes: every slot this group can fill gets y in
-     * one store, x lane by lane (or in one store) */
-    PL_STOREUI(q->y + q->n, PL_SET1I(y));
-    if (mask == PL_ALL) {
-        PL_STOREUI(q->x + q->n, PL_ADDI(PL_SET1I(x), PL_IOTA));
-        q->n += PL_W;
-    } else {
-#if PL_W == 16
-        /* the passing lanes' x compressed to the front (vpcompressd) */
-        PL_STOREUI(q->x + q->n, _mm512_maskz_compress_epi32((__mmask16)mask, PL_ADDI(PL_SET1I(x), PL_IOTA)));
-        q->n += (int)PL_COUNT(mask);
-#elif PL_W == 8
-        /* compress the passing lanes' x to the front: the lane numbers of
-         * the set bits, by pext over a byte per lane, then one permute
-         * (the stores past them land in the queue's spare half) */
-        const uint64_t spread = _pdep_u64((unsigned)mask, 0x0101010101010101ull) * 0xffu;
-        const uint64_t order = _pext_u64(0x0706050403020100ull, spread);
-        const __m256i idx = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128((long long)order));
-        PL_STOREUI(q->x + q->n, _mm256_permutevar8x32_epi32(PL_ADDI(PL_SET1I(x), PL_IOTA), idx));
-        q->n += (int)PL_COUNT(mask);
-#else
-        int qn = q->n;
-#define APPEND(i) q->x[qn] = x + (i), qn += mask >> (i) & 1
-        APPEND(0), APPEND(1), APPEND(2), APPEND(3);
-#undef APPEND
-        q->n = qn;
-#endif
-    }
-    if (q->n >= PL_W) {
-        phong_batch(rs, pt, q->x, q->y, PL_ALL, c, F);
-        q->n -= PL_W;
-        PL_STOREUI(q->x, PL_LOADUI(q->x + PL_W));
-        PL_STOREUI(q->y, PL_LOADUI(q->y + PL_W));
-    }
+    PL_I bx, by;
+    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, pt, bx, by, PL_ALL, c, F);
     return PL_COUNT(mask);
 }
 
@@ -499,7 +557,11 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
             }
         }
     }
+#if PL_W == 16
     if (q.n > 0) phong_batch(rs, &pt, q.x, q.y, (1 << q.n) - 1, c, F);
+#else
+    if (q.n > 0) phong_batch(rs, &pt, PL_LOADUI(q.x), PL_LOADUI(q.y), (1 << q.n) - 1, c, F);
+#endif
     *tested_out += tested;
     return passed;
 }
@@ -510,6 +572,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef rows_phong_simd
 #undef phong_queue
 #undef phong_group
+#undef phong_append
 #undef cover
 #undef cover_init
 #undef edge_mask
