@@ -194,6 +194,31 @@ typedef struct lane_kernels {
 #endif
 #endif
 
+void sr__pow_spec_lanes(const sr_context *ctx, const float *base, float *out, int n, float shininess)
+{
+    sr__shader sh;
+    memset(&sh, 0, sizeof sh);
+    sh.shininess = shininess;
+    sh.pow_int = (shininess == floorf(shininess) && shininess <= 65536.0f) ? (int)shininess : -1;
+#ifdef SR__SIMD
+#ifdef SR__AVX2
+    if (ctx->simd >= SR_SIMD_AVX512) {
+        pow_spec_run_16(&sh, base, out, n);
+        return;
+    }
+    if (ctx->simd >= SR_SIMD_AVX2) {
+        pow_spec_run_8(&sh, base, out, n);
+        return;
+    }
+#endif
+    if (ctx->simd >= SR_SIMD_SSE2) {
+        pow_spec_run_4(&sh, base, out, n);
+        return;
+    }
+#endif
+    for (int i = 0; i < n; i++) out[i] = sr__pow_spec(base[i], sh.shininess, sh.pow_int);
+}
+
 static inline void raster_count(sr__raster_counts *counts, uint64_t tested, uint64_t passed, int nvar)
 {
     counts->tested += tested;

@@ -23,6 +23,7 @@
 #define color_group_edge PL(color_group_edge)
 #define color_row PL(color_row)
 #define rows_color PL(rows_color)
+#define pow_spec_run PL(pow_spec_run)
 
 /* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
 PL_FN PL_I lanes_unorm8(PL_V c)
@@ -249,6 +250,19 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
     }
     *tested_out += tested;
     return passed;
+}
+
+/* lanes_pow_spec over n values, PL_W at a time (sr__pow_spec_lanes: the
+ * tests compare it with sr__pow_spec on the values a scene rarely gives). */
+PL_TARGET static void pow_spec_run(const sr__shader *sh, const float *base, float *out, int n)
+{
+    for (int i = 0; i < n; i += PL_W) {
+        const int k = n - i < PL_W ? n - i : PL_W;
+        float b[PL_W] = {0}, o[PL_W];
+        memcpy(b, base + i, (size_t)k * sizeof(float));
+        PL_STOREU(o, lanes_pow_spec(PL_LOADU(b), sh, k == PL_W ? PL_ALL : (1 << k) - 1));
+        memcpy(out + i, o, (size_t)k * sizeof(float));
+    }
 }
 
 /* A triangle's constants for the Phong lanes, broadcast once. */
@@ -581,3 +595,4 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef color_group_edge
 #undef color_row
 #undef rows_color
+#undef pow_spec_run

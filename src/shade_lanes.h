@@ -73,9 +73,16 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, int lanes)
     const int p = sh->pow_int;
     if (p > 0 && (p & (p - 1)) == 0) {
         /* a power of two (GL's usual 8, 16, 32, ...): the scalar loop only
-         * squares, then multiplies 1 by the last square, exactly */
+         * squares, flushing a square below 1e-30 to 0, then multiplies 1
+         * by the last square, exactly. Once a square flushes, every later
+         * one is 0, so the result is 0 if any square is below 1e-30 and
+         * the unflushed last square otherwise: the squarings form the
+         * dependent chain, the compares run beside it. The final flush of
+         * r below is then the first compare (the power 1 has no square; a
+         * base below 1e-30 flushes its first square anyway). */
         r = base;
-#define SQUARE(r) (r) = PL_ANDNOT(PL_LT(PL_MUL(r, r), tiny), PL_MUL(r, r))
+        PL_V under = PL_LT(r, tiny);
+#define SQUARE(r) (r) = PL_MUL(r, r), under = PL_OR(under, PL_LT(r, tiny))
         /* the usual exponents unrolled (the same squarings) */
         switch (p) {
         case 16: SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r); break;
@@ -85,6 +92,7 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, int lanes)
             for (int e = p; e > 1; e >>= 1) SQUARE(r);
         }
 #undef SQUARE
+        return PL_AND(PL_GT(base, PL_ZERO()), PL_ANDNOT(under, r));
     } else if (p >= 0) {
         r = PL_SET1(1.0f);
         PL_V b = base;

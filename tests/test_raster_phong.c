@@ -1,5 +1,5 @@
 /* test_raster_phong.c: the fast Phong variant (the built-in GL terms inlined,
- * 8 pixels at a time with AVX2, 4 with SSE2, or the scalar rows: every
+ * 16 pixels at a time with AVX-512, 8 with AVX2, 4 with SSE2, or the scalar rows: every
  * SIMD level the machine has is drawn, through sr_context_desc.simd)
  * gives byte for byte what the general path (force_general: the plain
  * scalar sr__shade) gives, over a matrix of scenes: point, directional and
@@ -18,6 +18,7 @@
 #include <string.h>
 #include "support.h"
 #include "scenes.h"
+#include "pipeline.h" /* sr__pow_spec_lanes */
 
 enum { W = 101, H = 77, NR = 60 };
 
@@ -167,8 +168,11 @@ static void render(fixture *f, sr_context *ctx, const config *c, bool general, s
     if (c->spec == 2) m1.specular = sr_v3(0, 0, 0);
     if (c->spec == 3) m1.shininess = 16; /* the unrolled powers */
     if (c->spec == 4) m1.shininess = 64;
+    if (c->spec == 5) m1.shininess = 1; /* powers of two by the general loop: no square, one, seven */
+    if (c->spec == 6) m1.shininess = 128;
     sr_material m2 = m1;
-    m2.diffuse = sr_v3(0.2f, 0.6f, 0.9f), m2.emission = sr_v3(0.02f, 0, 0), m2.shininess = c->spec == 1 ? 3.5f : 5;
+    m2.diffuse = sr_v3(0.2f, 0.6f, 0.9f), m2.emission = sr_v3(0.02f, 0, 0);
+    m2.shininess = c->spec == 1 ? 3.5f : c->spec == 5 ? 2 : 5;
     sr_draw_desc d = {.mesh = f->sphere, .material = &m1, .shading = SR_SHADING_PHONG,
                       .model = sr_mat4_mul(sr_mat4_translate(sr_v3(0.2f, -0.1f, -2.6f)), sr_mat4_rotate_y(0.4f)),
                       .depth_func = c->depth, .interp = c->interp, .no_renormalize = c->no_renormalize,
@@ -254,7 +258,7 @@ static void test_phong_specialised_equals_general(void **state)
     fixture *f = *state;
     int failures = 0, scenes = 0;
     for (int lights = 0; lights < L_COUNT; lights++)
-        for (int spec = 0; spec < 5; spec++)
+        for (int spec = 0; spec < 7; spec++)
             for (int proj = 0; proj < 2; proj++)
                 for (int lv = 0; lv < 2; lv++)
                     for (int nr = 0; nr < 2; nr++) {
@@ -407,12 +411,71 @@ static void test_gouraud_vertex_lanes(void **state)
     assert_int_equal(failures, 0);
 }
 
+/* The specular power on the lanes (lanes_pow_spec: the squarings as one
+ * chain, the flushes below 1e-30 as compares beside it) gives
+ * sr__pow_spec's bits on the inputs a scene rarely reaches: bases whose
+ * k-th square crosses 1e-30 (one ulp either side), tiny, denormal, zero,
+ * negative, NaN and infinite bases, for every integer power 0..130, a few
+ * large ones and non-integer shininess; 37 values: no width divides it, so
+ * the tails run too. A few results by hand first (the reference itself). */
+static void test_pow_spec_lanes(void **state)
+{
+    fixture *f = *state;
+    float v[4];
+    sr__pow_spec_lanes(f->level[SR_SIMD_NONE], (const float[]){0.5f, 1e-16f, 2e-15f, 1e-35f}, v, 4, 2);
+    assert_true(v[0] == 0.25f);
+    assert_true(v[1] == 0.0f);  /* 1e-32 flushes */
+    assert_true(v[2] > 3.9e-30f && v[2] < 4.1e-30f);
+    assert_true(v[3] == 0.0f);
+    sr__pow_spec_lanes(f->level[SR_SIMD_NONE], (const float[]){1e-35f, 0.75f, -0.5f, 0.0f}, v, 4, 1);
+    assert_true(v[0] == 0.0f && v[1] == 0.75f && v[2] == 0.0f && v[3] == 0.0f); /* power 1: the final flush */
+    float base[37 * 8];
+    int n = 0;
+    const float special[] = {0.0f, -0.0f, -1.0f, -1e-35f, NAN, INFINITY, -INFINITY, 1e-40f, 1.17549435e-38f, 1e-35f,
+                             1e-30f, 1.0f, 1.5f, 2.0f, 1e10f, 1e20f, 0.999f, 0.5f, 0.9999999f, 1.0000001f};
+    for (size_t i = 0; i < sizeof special / sizeof special[0]; i++) base[n++] = special[i];
+    for (int k = 1; k <= 7; k++) {
+        /* (1e-30)^(1/2^k): its k-th square is near the flush threshold */
+        const float t = (float)pow(1e-30, 1.0 / (double)(1 << k));
+        const float around[] = {nextafterf(nextafterf(t, 0), 0), nextafterf(t, 0), t, nextafterf(t, 1),
+                                nextafterf(nextafterf(t, 1), 1)};
+        for (int j = 0; j < 5; j++) base[n++] = around[j];
+    }
+    uint32_t seed = 12345;
+    while (n < 37 * 8) {
+        seed = seed * 1664525u + 1013904223u;
+        base[n++] = (float)(seed >> 8) / 16777216.0f * 1.2f;
+    }
+    float shin[140];
+    int ns = 0;
+    for (int p = 0; p <= 130; p++) shin[ns++] = (float)p;
+    shin[ns++] = 256, shin[ns++] = 1024, shin[ns++] = 65536, shin[ns++] = 7.3f, shin[ns++] = 0.5f;
+    int bad = 0;
+    for (int lv = SR_SIMD_SSE2; lv <= SR_SIMD_AVX512; lv++) {
+        if (!f->level[lv]) continue;
+        for (int si = 0; si < ns; si++)
+            for (int off = 0; off < n; off += 37) {
+                float ref[37], got[37];
+                sr__pow_spec_lanes(f->level[SR_SIMD_NONE], base + off, ref, 37, shin[si]);
+                sr__pow_spec_lanes(f->level[lv], base + off, got, 37, shin[si]);
+                for (int i = 0; i < 37; i++)
+                    if (memcmp(&ref[i], &got[i], sizeof(float)) != 0) {
+                        if (bad++ < 5)
+                            print_message("level %d shininess %g base %a: %a, scalar %a\n", lv, (double)shin[si],
+                                          (double)base[off + i], (double)got[i], (double)ref[i]);
+                    }
+            }
+    }
+    assert_int_equal(bad, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_phong_specialised_equals_general),
         cmocka_unit_test(test_scenes_have_highlights),
         cmocka_unit_test(test_gouraud_vertex_lanes),
+        cmocka_unit_test(test_pow_spec_lanes),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
