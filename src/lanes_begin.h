@@ -9,7 +9,7 @@
 #ifndef SOFTRAST_LANES_ONCE
 #define SOFTRAST_LANES_ONCE
 /* popcount of 4 bits without POPCNT (baseline x86-64) */
-static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
+static inline unsigned count4(unsigned mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
 /* lights beyond this many are broadcast per batch rather than per triangle */
 #define LANE_LIGHTS 4
 #endif
@@ -38,7 +38,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_EQ _mm_cmpeq_ps
 #define PL_SET1 _mm_set1_ps
 #define PL_ZERO _mm_setzero_ps
-#define PL_MOVEMASK _mm_movemask_ps
+#define PL_MOVEMASK(m) ((unsigned)_mm_movemask_ps(m))
 #define PL_COUNT count4
 #define PL_LOADU _mm_loadu_ps
 #define PL_STOREU _mm_storeu_ps
@@ -84,7 +84,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_EQ(a, b) _mm256_cmp_ps(a, b, _CMP_EQ_OQ)
 #define PL_SET1 _mm256_set1_ps
 #define PL_ZERO _mm256_setzero_ps
-#define PL_MOVEMASK _mm256_movemask_ps
+#define PL_MOVEMASK(m) ((unsigned)_mm256_movemask_ps(m))
 #define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m))) /* every AVX2 CPU has POPCNT */
 #define PL_LOADU _mm256_loadu_ps
 #define PL_STOREU _mm256_storeu_ps
@@ -138,7 +138,7 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_EQ(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ))
 #define PL_SET1 _mm512_set1_ps
 #define PL_ZERO _mm512_setzero_ps
-#define PL_MOVEMASK(m) ((int)PL_VTOK(m))
+#define PL_MOVEMASK(m) ((unsigned)PL_VTOK(m))
 #define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m)))
 #define PL_LOADU _mm512_loadu_ps
 #define PL_STOREU _mm512_storeu_ps
@@ -160,7 +160,136 @@ static inline unsigned count4(int mask) { return (unsigned)((0x4332322132212110u
 #define PL_STOREUI(p, v) _mm512_storeu_si512((void *)(p), v)
 #define PL_IOTA _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_MULLOI _mm512_mullo_epi32
+#elif SR__LANES_W == 32
+/* 32 lanes as two 16-lane halves, each operation done on both: two
+ * independent dependency chains interleaved instruction by instruction,
+ * for code whose one chain is longer than the core's out-of-order window
+ * can overlap (the Phong pixels' lighting). Lane i < 16 is half a's lane i,
+ * lane 16 + i half b's. */
+#define PL(name) name##_32
+#define PL_TARGETS "avx2,avx512f,avx512vl,avx512dq,bmi2,popcnt"
+#define PL_TARGET __attribute__((target(PL_TARGETS)))
+#define PL_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
+#ifndef SOFTRAST_LANES_PAIR
+#define SOFTRAST_LANES_PAIR
+typedef struct sr__v2 {
+    __m512 a, b;
+} sr__v2;
+typedef struct sr__i2 {
+    __m512i a, b;
+} sr__i2;
+#define P2_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
+#define P2_BIN(name, T, op)                                                                                        \
+    P2_FN T name(T x, T y) { return (T){op(x.a, y.a), op(x.b, y.b)}; }
+P2_BIN(p2_add, sr__v2, _mm512_add_ps)
+P2_BIN(p2_sub, sr__v2, _mm512_sub_ps)
+P2_BIN(p2_mul, sr__v2, _mm512_mul_ps)
+P2_BIN(p2_div, sr__v2, _mm512_div_ps)
+P2_BIN(p2_min, sr__v2, _mm512_min_ps)
+P2_BIN(p2_max, sr__v2, _mm512_max_ps)
+P2_BIN(p2_and, sr__v2, _mm512_and_ps)
+P2_BIN(p2_andnot, sr__v2, _mm512_andnot_ps)
+P2_BIN(p2_or, sr__v2, _mm512_or_ps)
+P2_BIN(p2_xor, sr__v2, _mm512_xor_ps)
+P2_BIN(p2_ori, sr__i2, _mm512_or_si512)
+P2_BIN(p2_andi, sr__i2, _mm512_and_si512)
+P2_BIN(p2_addi, sr__i2, _mm512_add_epi32)
+P2_BIN(p2_subi, sr__i2, _mm512_sub_epi32)
+P2_BIN(p2_andnoti, sr__i2, _mm512_andnot_si512)
+P2_BIN(p2_mulloi, sr__i2, _mm512_mullo_epi32)
+#undef P2_BIN
+#define P2_CMP(name, pred)                                                                                         \
+    P2_FN sr__v2 name(sr__v2 x, sr__v2 y)                                                                          \
+    {                                                                                                              \
+        return (sr__v2){_mm512_castsi512_ps(_mm512_movm_epi32(_mm512_cmp_ps_mask(x.a, y.a, pred))),                \
+                        _mm512_castsi512_ps(_mm512_movm_epi32(_mm512_cmp_ps_mask(x.b, y.b, pred)))};               \
+    }
+P2_CMP(p2_gt, _CMP_GT_OQ)
+P2_CMP(p2_lt, _CMP_LT_OQ)
+P2_CMP(p2_ge, _CMP_GE_OQ)
+P2_CMP(p2_eq, _CMP_EQ_OQ)
+#undef P2_CMP
+P2_FN sr__i2 p2_gti(sr__i2 x, sr__i2 y)
+{
+    return (sr__i2){_mm512_movm_epi32(_mm512_cmpgt_epi32_mask(x.a, y.a)),
+                    _mm512_movm_epi32(_mm512_cmpgt_epi32_mask(x.b, y.b))};
+}
+P2_FN sr__v2 p2_sqrt(sr__v2 x) { return (sr__v2){_mm512_sqrt_ps(x.a), _mm512_sqrt_ps(x.b)}; }
+P2_FN sr__v2 p2_set1(float f) { return (sr__v2){_mm512_set1_ps(f), _mm512_set1_ps(f)}; }
+P2_FN sr__i2 p2_set1i(int v) { return (sr__i2){_mm512_set1_epi32(v), _mm512_set1_epi32(v)}; }
+P2_FN sr__v2 p2_zero(void) { return (sr__v2){_mm512_setzero_ps(), _mm512_setzero_ps()}; }
+P2_FN unsigned p2_movemask(sr__v2 m)
+{
+    return (unsigned)_mm512_movepi32_mask(_mm512_castps_si512(m.a)) |
+           (unsigned)_mm512_movepi32_mask(_mm512_castps_si512(m.b)) << 16;
+}
+P2_FN sr__v2 p2_loadu(const float *p) { return (sr__v2){_mm512_loadu_ps(p), _mm512_loadu_ps(p + 16)}; }
+P2_FN void p2_storeu(float *p, sr__v2 v) { _mm512_storeu_ps(p, v.a), _mm512_storeu_ps(p + 16, v.b); }
+P2_FN sr__i2 p2_loadui(const void *p)
+{
+    return (sr__i2){_mm512_loadu_si512(p), _mm512_loadu_si512((const char *)p + 64)};
+}
+P2_FN void p2_storeui(void *p, sr__i2 v) { _mm512_storeu_si512(p, v.a), _mm512_storeu_si512((char *)p + 64, v.b); }
+P2_FN sr__v2 p2_itof(sr__i2 x) { return (sr__v2){_mm512_cvtepi32_ps(x.a), _mm512_cvtepi32_ps(x.b)}; }
+P2_FN sr__i2 p2_ftoi(sr__v2 x) { return (sr__i2){_mm512_cvttps_epi32(x.a), _mm512_cvttps_epi32(x.b)}; }
+P2_FN sr__i2 p2_slli(sr__i2 x, unsigned n) { return (sr__i2){_mm512_slli_epi32(x.a, n), _mm512_slli_epi32(x.b, n)}; }
+P2_FN sr__i2 p2_f2i(sr__v2 x) { return (sr__i2){_mm512_castps_si512(x.a), _mm512_castps_si512(x.b)}; }
+P2_FN sr__v2 p2_i2f(sr__i2 x) { return (sr__v2){_mm512_castsi512_ps(x.a), _mm512_castsi512_ps(x.b)}; }
+P2_FN sr__v2 p2_sel(sr__v2 m, sr__v2 x, sr__v2 y)
+{
+    return (sr__v2){_mm512_mask_blend_ps(_mm512_movepi32_mask(_mm512_castps_si512(m.a)), y.a, x.a),
+                    _mm512_mask_blend_ps(_mm512_movepi32_mask(_mm512_castps_si512(m.b)), y.b, x.b)};
+}
+P2_FN sr__i2 p2_iota(void)
+{
+    const __m512i lo = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+    return (sr__i2){lo, _mm512_add_epi32(lo, _mm512_set1_epi32(16))};
+}
+#undef P2_FN
+#endif
+#define PL_W 32
+#define PL_V sr__v2
+#define PL_I sr__i2
+#define PL_ADD p2_add
+#define PL_SUB p2_sub
+#define PL_MUL p2_mul
+#define PL_DIV p2_div
+#define PL_SQRT p2_sqrt
+#define PL_MIN p2_min
+#define PL_MAX p2_max
+#define PL_AND p2_and
+#define PL_ANDNOT p2_andnot
+#define PL_OR p2_or
+#define PL_XOR p2_xor
+#define PL_GT p2_gt
+#define PL_LT p2_lt
+#define PL_GE p2_ge
+#define PL_EQ p2_eq
+#define PL_SET1 p2_set1
+#define PL_ZERO p2_zero
+#define PL_MOVEMASK p2_movemask
+#define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m)))
+#define PL_LOADU p2_loadu
+#define PL_STOREU p2_storeu
+#define PL_ITOF p2_itof
+#define PL_FTOI p2_ftoi
+#define PL_SET1I p2_set1i
+#define PL_SLLI p2_slli
+#define PL_ORI p2_ori
+#define PL_ANDI p2_andi
+#define PL_F2I p2_f2i
+#define PL_I2F p2_i2f
+#define PL_ADDI p2_addi
+#define PL_LTI(a, b) p2_gti(b, a)
+#define PL_GTI p2_gti
+#define PL_SEL p2_sel
+#define PL_SUBI p2_subi
+#define PL_ANDNOTI p2_andnoti
+#define PL_LOADUI p2_loadui
+#define PL_STOREUI p2_storeui
+#define PL_IOTA p2_iota()
+#define PL_MULLOI p2_mulloi
 #else
-#error "SR__LANES_W must be 4, 8 or 16"
+#error "SR__LANES_W must be 4, 8, 16 or 32"
 #endif
 #include "shade_lanes.h"

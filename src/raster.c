@@ -186,6 +186,11 @@ typedef struct lane_kernels {
 #include "raster_lanes.h"
 #include "raster_entries.h"
 #include "lanes_end.h"
+/* the 16-lane Phong rows shade 32 pixels at a time: two 16-lane chains */
+#define SR__LANES_W 32
+#include "lanes_begin.h"
+#include "phong_lanes.h"
+#include "lanes_end.h"
 #define SR__LANES_W 16
 #include "lanes_begin.h"
 #include "raster_lanes.h"
@@ -194,29 +199,38 @@ typedef struct lane_kernels {
 #endif
 #endif
 
-void sr__pow_spec_lanes(const sr_context *ctx, const float *base, float *out, int n, float shininess)
+bool sr__pow_spec_lanes(const sr_context *ctx, int width, const float *base, float *out, int n, float shininess)
 {
     sr__shader sh;
     memset(&sh, 0, sizeof sh);
     sh.shininess = shininess;
     sh.pow_int = (shininess == floorf(shininess) && shininess <= 65536.0f) ? (int)shininess : -1;
+    switch (width) {
 #ifdef SR__SIMD
 #ifdef SR__AVX2
-    if (ctx->simd >= SR_SIMD_AVX512) {
+    case 32:
+        if (ctx->simd < SR_SIMD_AVX512) return false;
+        pow_spec_run_32(&sh, base, out, n);
+        return true;
+    case 16:
+        if (ctx->simd < SR_SIMD_AVX512) return false;
         pow_spec_run_16(&sh, base, out, n);
-        return;
-    }
-    if (ctx->simd >= SR_SIMD_AVX2) {
+        return true;
+    case 8:
+        if (ctx->simd < SR_SIMD_AVX2) return false;
         pow_spec_run_8(&sh, base, out, n);
-        return;
-    }
+        return true;
 #endif
-    if (ctx->simd >= SR_SIMD_SSE2) {
+    case 4:
+        if (ctx->simd < SR_SIMD_SSE2) return false;
         pow_spec_run_4(&sh, base, out, n);
-        return;
-    }
+        return true;
 #endif
-    for (int i = 0; i < n; i++) out[i] = sr__pow_spec(base[i], sh.shininess, sh.pow_int);
+    case 1:
+        for (int i = 0; i < n; i++) out[i] = sr__pow_spec(base[i], sh.shininess, sh.pow_int);
+        return true;
+    default: return false;
+    }
 }
 
 static inline void raster_count(sr__raster_counts *counts, uint64_t tested, uint64_t passed, int nvar)

@@ -8,10 +8,10 @@
  * bytes are those of the scalar path: tests/test_raster.c and
  * tests/test_raster_phong.c compare them.
  */
-#define lanes_unorm8 PL(lanes_unorm8)
-#define phong_tri PL(phong_tri)
-#define phong_batch PL(phong_batch)
+#include "phong_lanes.h"
 #define rows_phong_simd PL(rows_phong)
+#define phong_push PL(phong_push)
+#define phong_drain PL(phong_drain)
 #define phong_queue PL(phong_queue)
 #define phong_group PL(phong_group)
 #define phong_append PL(phong_append)
@@ -23,14 +23,6 @@
 #define color_group_edge PL(color_group_edge)
 #define color_row PL(color_row)
 #define rows_color PL(rows_color)
-#define pow_spec_run PL(pow_spec_run)
-
-/* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
-PL_FN PL_I lanes_unorm8(PL_V c)
-{
-    const PL_V half = PL_SET1(0.5f), v = PL_MUL(c, PL_SET1(255.0f));
-    return PL_ANDI(PL_FTOI(PL_ADD(v, half)), PL_F2I(PL_GE(v, half)));
-}
 
 /* ---- coverage by groups of PL_W pixels ----
  * A group is PL_W pixels of one row starting at a multiple of PL_W; it
@@ -124,7 +116,7 @@ PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL
         if (lequal) t = PL_OR(t, PL_EQ(z, stored));
         pass = PL_AND(pass, t);
     }
-    const int mask = PL_MOVEMASK(pass);
+    const unsigned mask = PL_MOVEMASK(pass);
     if (!mask) return 0;
     if ((F & RF_LESS) || k->dwrite) PL_STOREU(depth, PL_SEL(pass, z, stored));
     /* three named channels, no array: -O2 keeps them in registers */
@@ -252,136 +244,6 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
     return passed;
 }
 
-/* lanes_pow_spec over n values, PL_W at a time (sr__pow_spec_lanes: the
- * tests compare it with sr__pow_spec on the values a scene rarely gives). */
-PL_TARGET static void pow_spec_run(const sr__shader *sh, const float *base, float *out, int n)
-{
-    for (int i = 0; i < n; i += PL_W) {
-        const int k = n - i < PL_W ? n - i : PL_W;
-        float b[PL_W] = {0}, o[PL_W];
-        memcpy(b, base + i, (size_t)k * sizeof(float));
-        PL_STOREU(o, lanes_pow_spec(PL_LOADU(b), sh, k == PL_W ? PL_ALL : (1 << k) - 1));
-        memcpy(out + i, o, (size_t)k * sizeof(float));
-    }
-}
-
-/* A triangle's constants for the Phong lanes, broadcast once. */
-typedef struct phong_tri {
-    v3q n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
-    v3q face, base;
-    PL_V ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
-    bool has_p, renorm;
-    lane_light cache[LANE_LIGHTS];
-} phong_tri;
-
-/* Shades the queued pixels (x, y of lane i) for the lanes of `lanes` and
- * writes them: the varyings of raster_impl, shade_pixel's normal, the
- * lights, the output of sr__write_pixel. Every value is a function of the
- * pixel alone, so gathering pixels of different rows into one batch
- * changes no bit. */
-PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi, PL_I yi, int lanes,
-                            sr__counters *c, const unsigned F)
-{
-    const sr__shader *sh = rs->shader;
-    sr_framebuffer *fb = rs->fb;
-    const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), half = PL_SET1(0.5f);
-    const unsigned npass = PL_COUNT(lanes);
-    /* dx and dy exactly as the scalar loop forms them, then the planes */
-    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), pt->ox);
-    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), pt->oy);
-    PL_V b1 = PL_ADD(PL_ADD(pt->m10, PL_MUL(pt->m1y, dy)), PL_MUL(pt->m1x, dx));
-    PL_V b2 = PL_ADD(PL_ADD(pt->m20, PL_MUL(pt->m2y, dy)), PL_MUL(pt->m2x, dx));
-    if (F & RF_PERSPECTIVE) {
-        const PL_V q = PL_ADD(PL_ADD(pt->q0, PL_MUL(pt->qy, dy)), PL_MUL(pt->qx, dx));
-        const PL_V r = PL_DIV(one, q);
-        b1 = PL_MUL(b1, r);
-        b2 = PL_MUL(b2, r);
-    }
-    v3q N = v3q_add(v3q_add(pt->n0, v3q_scale(pt->n1, b1)), v3q_scale(pt->n2, b2));
-    const v3q P = pt->has_p ? v3q_add(v3q_add(pt->p0, v3q_scale(pt->p1, b1)), v3q_scale(pt->p2, b2))
-                            : (v3q){zero, zero, zero};
-    PL_V ok;
-    if (pt->renorm) {
-        N = v3q_normalize(N, pt->face, &ok);
-    } else {
-        const PL_V d = v3q_dot(N, N);
-        ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
-        N = v3q_sel(ok, N, pt->face);
-    }
-    const v3q view_inf = {zero, zero, one};
-    v3q V = view_inf;
-    if (sh->local_viewer) {
-        const PL_V minus0 = PL_SET1(-0.0f);
-        const v3q E = {PL_XOR(P.x, minus0), PL_XOR(P.y, minus0), PL_XOR(P.z, minus0)};
-        V = v3q_normalize(E, view_inf, &ok);
-    }
-    v3q col = pt->base;
-    for (int i = 0; i < sh->light_count; i++) {
-        lane_light tmp;
-        const lane_light *ll = pt->cache + i;
-        if (i >= LANE_LIGHTS) {
-            lane_light_load(&tmp, &sh->lights[i]);
-            ll = &tmp;
-        }
-        col = v3q_add(col, lanes_light(sh, &sh->lights[i], ll, N, P, V, lanes, npass, c));
-    }
-    /* sr__sat (NaN -> 0), then sr__unorm8 */
-    const PL_V sat[3] = {PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),
-                           PL_MIN(PL_MAX(col.z, zero), one)};
-    const PL_I px = PL_ORI(PL_ORI(lanes_unorm8(sat[0]), PL_SLLI(lanes_unorm8(sat[1]), 8)),
-                                    PL_ORI(PL_SLLI(lanes_unorm8(sat[2]), 16), PL_SET1I((int)0xff000000u)));
-    uint32_t out[PL_W];
-    PL_STOREUI(out, px);
-    const size_t width = (size_t)fb->width;
-#if PL_W == 16
-    if (lanes == PL_ALL && !fb->color) {
-        /* pixel indices in int32 lanes (y * width + x < 2^30:
-         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then 16 plain stores,
-         * written out: as a loop, GCC makes it one vpscatterdd, which is
-         * slower here */
-        const PL_I at = PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi);
-        uint8_t *dst = fb->rgba8;
-#define PUT(a, p, i)                                                                                                   do {                                                                                                                   const uint32_t v_ = (uint32_t)_mm_extract_epi32(p, i);                                                             memcpy(dst + (size_t)(uint32_t)_mm_extract_epi32(a, i) * 4, &v_, 4);                                           } while (0)
-#define QUAD(j)                                                                                                        do {                                                                                                                   const __m128i a_ = _mm512_extracti32x4_epi32(at, j), p_ = _mm512_extracti32x4_epi32(px, j);                        PUT(a_, p_, 0); PUT(a_, p_, 1); PUT(a_, p_, 2); PUT(a_, p_, 3);                                                } while (0)
-        QUAD(0);
-        QUAD(1);
-        QUAD(2);
-        QUAD(3);
-#undef QUAD
-#undef PUT
-        return;
-    }
-#elif defined PL_MULLOI
-    if (lanes == PL_ALL && !fb->color) {
-        /* pixel indices in int32 lanes (y * width + x < 2^30:
-         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
-        int32_t at32[PL_W];
-        PL_STOREUI(at32, PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi));
-        uint32_t *dst = (uint32_t *)(void *)fb->rgba8;
-        for (int i = 0; i < PL_W; i++) memcpy(dst + at32[i], &out[i], 4);
-        return;
-    }
-#endif
-    int32_t xs[PL_W], ys[PL_W];
-    PL_STOREUI(xs, xi);
-    PL_STOREUI(ys, yi);
-    size_t at[PL_W];
-    for (int i = 0; i < PL_W; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
-    if (lanes == PL_ALL) {
-        for (int i = 0; i < PL_W; i++) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
-    } else {
-        for (int i = 0; i < PL_W; i++)
-            if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
-    }
-    if (fb->color) {
-        float f[3][PL_W];
-        for (int k = 0; k < 3; k++) PL_STOREU(f[k], sat[k]);
-        for (int i = 0; i < PL_W; i++)
-            if (lanes >> i & 1)
-                for (int k = 0; k < 3; k++) fb->color[at[i] * 3 + (size_t)k] = f[k][i];
-    }
-}
-
 /* The Phong queue: pixels that passed the depth test, shaded PL_W at a
  * time whatever row they come from, so the lanes stay full on the short
  * rows of small triangles. With 16 lanes it lives in two registers (an
@@ -392,6 +254,8 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi,
 typedef struct phong_queue {
     PL_I x, y;
     int n;
+    bool pending; /* a full batch waits in px, py for its pair */
+    PL_I px, py;
 } phong_queue;
 #else
 typedef struct phong_queue {
@@ -401,7 +265,7 @@ typedef struct phong_queue {
 
 /* Appends lanes `mask` of row y (x + i in lane i) and returns true when
  * the queue holds a full batch, which it then leaves in *bx, *by. */
-PL_FN bool phong_append(phong_queue *q, int x, int y, int mask, PL_I *bx, PL_I *by)
+PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, PL_I *by)
 {
     const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
     const int k = (int)PL_COUNT(mask);
@@ -457,12 +321,55 @@ PL_FN bool phong_append(phong_queue *q, int x, int y, int mask, PL_I *bx, PL_I *
 #endif
 }
 
+/* The 16-lane rows shade two batches at once (phong_batch_32: two chains
+ * interleaved, see lanes_begin.h), the other widths one. */
+#if PL_W == 16
+#define phong_tri_w phong_tri_32
+#define phong_tri_init_w phong_tri_init_32
+#else
+#define phong_tri_w phong_tri
+#define phong_tri_init_w phong_tri_init
+#endif
+
+/* Queues lanes `mask` of row y (x + i in lane i), shading what is full. */
+PL_FN void phong_push(const sr__raster_state *rs, const phong_tri_w *pt, phong_queue *q, int x, int y,
+                      unsigned mask, sr__counters *c, const unsigned F)
+{
+    PL_I bx, by;
+    if (!phong_append(q, x, y, mask, &bx, &by)) return;
+#if PL_W == 16
+    if (!q->pending) {
+        q->px = bx, q->py = by, q->pending = true;
+        return;
+    }
+    q->pending = false;
+    phong_batch_32(rs, pt, (sr__i2){q->px, bx}, (sr__i2){q->py, by}, ~0u, c, F);
+#else
+    phong_batch(rs, pt, bx, by, PL_ALL, c, F);
+#endif
+}
+
+/* What the queue holds at the triangle's end. */
+PL_FN void phong_drain(const sr__raster_state *rs, const phong_tri_w *pt, phong_queue *q, sr__counters *c,
+                       const unsigned F)
+{
+    const unsigned tail = (1u << q->n) - 1u;
+#if PL_W == 16
+    if (q->pending)
+        phong_batch_32(rs, pt, (sr__i2){q->px, q->x}, (sr__i2){q->py, q->y}, 0xffffu | tail << 16, c, F);
+    else if (q->n > 0)
+        phong_batch_32(rs, pt, (sr__i2){q->x, q->x}, (sr__i2){q->y, q->y}, tail, c, F);
+#else
+    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), tail, c, F);
+#endif
+}
+
 /* One group of row y at x (x + 1/2 + i in cx; depth points at pixel x,
  * n lanes exist): the depth test of the lanes of `inside`, the depth write,
  * the passing lanes appended to the queue (and a batch shaded when it is
  * full). Returns the lanes that passed. */
-PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phong_queue *q, float *depth, int n,
-                           PL_V cx, PL_V zr, PL_V zx, PL_V inside, int x, int y, bool always, bool lequal,
+PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri_w *pt, phong_queue *q, float *depth, int n,
+                           PL_V cx, PL_V ox, PL_V zr, PL_V zx, PL_V inside, int x, int y, bool always, bool lequal,
                            bool dwrite, sr__counters *c, const unsigned F)
 {
     float tmpd[PL_W] = {0};
@@ -473,7 +380,7 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phon
         dp = tmpd;
     }
     const PL_V stored = PL_LOADU(dp);
-    const PL_V dx = PL_SUB(cx, pt->ox);
+    const PL_V dx = PL_SUB(cx, ox);
     /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
     const PL_V z = PL_MIN(PL_MAX(PL_ADD(zr, PL_MUL(zx, dx)), PL_ZERO()), PL_SET1(1.0f));
     PL_V pass = inside;
@@ -482,14 +389,13 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri *pt, phon
         if (lequal) t = PL_OR(t, PL_EQ(z, stored));
         pass = PL_AND(pass, t);
     }
-    const int mask = PL_MOVEMASK(pass);
+    const unsigned mask = PL_MOVEMASK(pass);
     if (!mask) return 0;
     if (dwrite) {
         PL_STOREU(dp, PL_SEL(pass, z, stored));
         if (n < PL_W) memcpy(depth, tmpd, (size_t)n * sizeof(float));
     }
-    PL_I bx, by;
-    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, pt, bx, by, PL_ALL, c, F);
+    phong_push(rs, pt, q, x, y, mask, c, F);
     return PL_COUNT(mask);
 }
 
@@ -500,30 +406,13 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
                                uint64_t *tested_out, sr__counters *c, const unsigned F)
 {
     sr_framebuffer *fb = rs->fb;
-    const sr__shader *sh = rs->shader;
-    const sr_plan *pl = rs->plan;
     /* RF_LESS: the caller guarantees LESS with writes */
     const bool always = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_ALWAYS;
     const bool lequal = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_LEQUAL;
     const bool dwrite = (F & RF_LESS) ? true : rs->depth_write;
-    phong_tri pt;
-    pt.has_p = pl->off_position >= 0;
-    pt.renorm = rs->renormalize;
-    for (int i = 0; i < sh->light_count && i < LANE_LIGHTS; i++) lane_light_load(&pt.cache[i], &sh->lights[i]);
-    const int on = pl->off_normal, op = pt.has_p ? pl->off_position : 0;
-    pt.n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
-    pt.n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
-    pt.n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
-    pt.p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
-    pt.p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
-    pt.p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
-    pt.face = v3q_set(tri->face_normal);
-    pt.base = v3q_set(sh->base);
-    pt.ox = PL_SET1(tri->ox), pt.oy = PL_SET1(tri->oy);
-    pt.m10 = PL_SET1(tri->m10), pt.m1x = PL_SET1(tri->m1x), pt.m1y = PL_SET1(tri->m1y);
-    pt.m20 = PL_SET1(tri->m20), pt.m2x = PL_SET1(tri->m2x), pt.m2y = PL_SET1(tri->m2y);
-    pt.q0 = PL_SET1(tri->q0), pt.qx = PL_SET1(tri->qx), pt.qy = PL_SET1(tri->qy);
-    const PL_V zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
+    phong_tri_w pt;
+    phong_tri_init_w(&pt, rs, tri);
+    const PL_V ox = PL_SET1(tri->ox), zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     const size_t width = (size_t)fb->width;
     phong_queue q;
     memset(&q, 0, sizeof q);
@@ -546,7 +435,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
                 if (m) {
                     tested += PL_COUNT(m);
                     /* cover_init: no group of the walk sticks out of the row */
-                    passed += phong_group(rs, &pt, &q, dp, PL_W, cx, zr, zx, PL_I2F(in), x, y, always, lequal,
+                    passed += phong_group(rs, &pt, &q, dp, PL_W, cx, ox, zr, zx, PL_I2F(in), x, y, always, lequal,
                                           dwrite, c, F);
                 }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
@@ -566,24 +455,21 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
             float *drow = fb->depth + (size_t)y * width;
             for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
                 const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
-                passed += phong_group(rs, &pt, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), zr, zx,
+                passed += phong_group(rs, &pt, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), ox, zr, zx,
                                       PL_I2F(edge_mask(x, xa, xb)), x, y, always, lequal, dwrite, c, F);
             }
         }
     }
-#if PL_W == 16
-    if (q.n > 0) phong_batch(rs, &pt, q.x, q.y, (1 << q.n) - 1, c, F);
-#else
-    if (q.n > 0) phong_batch(rs, &pt, PL_LOADUI(q.x), PL_LOADUI(q.y), (1 << q.n) - 1, c, F);
-#endif
+    phong_drain(rs, &pt, &q, c, F);
     *tested_out += tested;
     return passed;
 }
 
-#undef lanes_unorm8
-#undef phong_tri
-#undef phong_batch
 #undef rows_phong_simd
+#undef phong_push
+#undef phong_drain
+#undef phong_tri_w
+#undef phong_tri_init_w
 #undef phong_queue
 #undef phong_group
 #undef phong_append
@@ -595,4 +481,3 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef color_group_edge
 #undef color_row
 #undef rows_color
-#undef pow_spec_run

@@ -24,7 +24,7 @@
 #define lane_light PL(lane_light)
 #define lane_light_load PL(lane_light_load)
 #define lanes_light PL(lanes_light)
-#define PL_ALL ((1 << PL_W) - 1)
+#define PL_ALL (~0u >> (32 - PL_W))
 
 /* Three coordinates of PL_W lanes, passed by value so they stay in
  * registers. */
@@ -57,7 +57,7 @@ PL_FN v3q v3q_normalize(v3q v, v3q fallback, PL_V *ok)
 }
 
 /* powf on the lanes of `lanes` (libm, so the bits are the scalar path's). */
-PL_TARGET static PL_V lanes_powf(PL_V base, float exponent, int lanes)
+PL_TARGET static PL_V lanes_powf(PL_V base, float exponent, unsigned lanes)
 {
     float b[PL_W];
     PL_STOREU(b, base);
@@ -66,7 +66,7 @@ PL_TARGET static PL_V lanes_powf(PL_V base, float exponent, int lanes)
 }
 
 /* sr__pow_spec lane by lane. */
-PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, int lanes)
+PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, unsigned lanes)
 {
     const PL_V tiny = PL_SET1(1e-30f);
     PL_V r;
@@ -136,7 +136,7 @@ PL_TARGET static void lane_light_load(lane_light *o, const sr__light *l)
 /* What light l adds at PL_W points (sr__shade_impl's loop body with
  * sr__light_sample and sr__gl_terms). mask: the lanes that passed the
  * depth test, for the counters and the libm lanes. */
-PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, const lane_light *ll, v3q N, v3q P, v3q V, int mask,
+PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, const lane_light *ll, v3q N, v3q P, v3q V, unsigned mask,
                       unsigned npass, sr__counters *c)
 {
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), minus0 = PL_SET1(-0.0f);

@@ -422,12 +422,12 @@ static void test_pow_spec_lanes(void **state)
 {
     fixture *f = *state;
     float v[4];
-    sr__pow_spec_lanes(f->level[SR_SIMD_NONE], (const float[]){0.5f, 1e-16f, 2e-15f, 1e-35f}, v, 4, 2);
+    assert_true(sr__pow_spec_lanes(f->ctx, 1, (const float[]){0.5f, 1e-16f, 2e-15f, 1e-35f}, v, 4, 2));
     assert_true(v[0] == 0.25f);
     assert_true(v[1] == 0.0f);  /* 1e-32 flushes */
     assert_true(v[2] > 3.9e-30f && v[2] < 4.1e-30f);
     assert_true(v[3] == 0.0f);
-    sr__pow_spec_lanes(f->level[SR_SIMD_NONE], (const float[]){1e-35f, 0.75f, -0.5f, 0.0f}, v, 4, 1);
+    assert_true(sr__pow_spec_lanes(f->ctx, 1, (const float[]){1e-35f, 0.75f, -0.5f, 0.0f}, v, 4, 1));
     assert_true(v[0] == 0.0f && v[1] == 0.75f && v[2] == 0.0f && v[3] == 0.0f); /* power 1: the final flush */
     float base[37 * 8];
     int n = 0;
@@ -450,22 +450,25 @@ static void test_pow_spec_lanes(void **state)
     int ns = 0;
     for (int p = 0; p <= 130; p++) shin[ns++] = (float)p;
     shin[ns++] = 256, shin[ns++] = 1024, shin[ns++] = 65536, shin[ns++] = 7.3f, shin[ns++] = 0.5f;
-    int bad = 0;
-    for (int lv = SR_SIMD_SSE2; lv <= SR_SIMD_AVX512; lv++) {
-        if (!f->level[lv]) continue;
+    int bad = 0, widths = 0;
+    for (int w = 4; w <= 32; w *= 2) {
+        if (!sr__pow_spec_lanes(f->ctx, w, base, v, 0, 1)) continue; /* the CPU lacks it */
+        widths++;
         for (int si = 0; si < ns; si++)
             for (int off = 0; off < n; off += 37) {
                 float ref[37], got[37];
-                sr__pow_spec_lanes(f->level[SR_SIMD_NONE], base + off, ref, 37, shin[si]);
-                sr__pow_spec_lanes(f->level[lv], base + off, got, 37, shin[si]);
+                assert_true(sr__pow_spec_lanes(f->ctx, 1, base + off, ref, 37, shin[si]));
+                assert_true(sr__pow_spec_lanes(f->ctx, w, base + off, got, 37, shin[si]));
                 for (int i = 0; i < 37; i++)
                     if (memcmp(&ref[i], &got[i], sizeof(float)) != 0) {
                         if (bad++ < 5)
-                            print_message("level %d shininess %g base %a: %a, scalar %a\n", lv, (double)shin[si],
+                            print_message("%d lanes, shininess %g base %a: %a, scalar %a\n", w, (double)shin[si],
                                           (double)base[off + i], (double)got[i], (double)ref[i]);
                     }
             }
     }
+    print_message("%d lane widths compared\n", widths);
+    assert_true(widths >= 1);
     assert_int_equal(bad, 0);
 }
 

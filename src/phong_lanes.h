@@ -1,0 +1,197 @@
+/* phong_lanes.h: the Phong pixels with the built-in GL terms, PL_W at a
+ * time (raster_lanes.h includes it for its width; raster.c also includes
+ * it alone at 32 lanes, the two-chain batch the 16-lane rows call): the
+ * triangle's broadcast constants, the varyings at each pixel, the normal,
+ * shade_lanes.h's lighting, the output. Each lane computes the scalar
+ * path's expressions in the same order (tests/test_raster_phong.c compares
+ * the bytes and the float colours). lanes_end.h undoes its names. */
+#define lanes_unorm8 PL(lanes_unorm8)
+#define phong_tri PL(phong_tri)
+#define phong_tri_init PL(phong_tri_init)
+#define phong_batch PL(phong_batch)
+#define put16 PL(put16)
+#define pow_spec_run PL(pow_spec_run)
+
+/* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
+PL_FN PL_I lanes_unorm8(PL_V c)
+{
+    const PL_V half = PL_SET1(0.5f), v = PL_MUL(c, PL_SET1(255.0f));
+    return PL_ANDI(PL_FTOI(PL_ADD(v, half)), PL_F2I(PL_GE(v, half)));
+}
+
+/* lanes_pow_spec over n values, PL_W at a time (sr__pow_spec_lanes: the
+ * tests compare it with sr__pow_spec on the values a scene rarely gives). */
+PL_TARGET static void pow_spec_run(const sr__shader *sh, const float *base, float *out, int n)
+{
+    for (int i = 0; i < n; i += PL_W) {
+        const int k = n - i < PL_W ? n - i : PL_W;
+        float b[PL_W] = {0}, o[PL_W];
+        memcpy(b, base + i, (size_t)k * sizeof(float));
+        PL_STOREU(o, lanes_pow_spec(PL_LOADU(b), sh, k == PL_W ? PL_ALL : (1u << k) - 1u));
+        memcpy(out + i, o, (size_t)k * sizeof(float));
+    }
+}
+
+/* A triangle's constants for the Phong lanes, broadcast once. */
+typedef struct phong_tri {
+    v3q n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
+    v3q face, base;
+    PL_V ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
+    bool has_p, renorm;
+    lane_light cache[LANE_LIGHTS];
+} phong_tri;
+
+/* The triangle's constants, broadcast. */
+PL_FN void phong_tri_init(phong_tri *pt, const sr__raster_state *rs, const sr__tri *tri)
+{
+    const sr__shader *sh = rs->shader;
+    const sr_plan *pl = rs->plan;
+    pt->has_p = pl->off_position >= 0;
+    pt->renorm = rs->renormalize;
+    for (int i = 0; i < sh->light_count && i < LANE_LIGHTS; i++) lane_light_load(&pt->cache[i], &sh->lights[i]);
+    const int on = pl->off_normal, op = pt->has_p ? pl->off_position : 0;
+    pt->n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
+    pt->n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
+    pt->n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
+    pt->p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
+    pt->p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
+    pt->p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
+    pt->face = v3q_set(tri->face_normal);
+    pt->base = v3q_set(sh->base);
+    pt->ox = PL_SET1(tri->ox), pt->oy = PL_SET1(tri->oy);
+    pt->m10 = PL_SET1(tri->m10), pt->m1x = PL_SET1(tri->m1x), pt->m1y = PL_SET1(tri->m1y);
+    pt->m20 = PL_SET1(tri->m20), pt->m2x = PL_SET1(tri->m2x), pt->m2y = PL_SET1(tri->m2y);
+    pt->q0 = PL_SET1(tri->q0), pt->qx = PL_SET1(tri->qx), pt->qy = PL_SET1(tri->qy);
+}
+
+#if PL_W >= 16
+/* 16 pixels px[i] stored at the pixel indices at[i], one by one: as a
+ * loop, GCC makes it one vpscatterdd, which is slower here */
+PL_FN void put16(uint8_t *dst, __m512i at, __m512i px)
+{
+#define PUT(a, p, i)                                                                                               \
+    do {                                                                                                           \
+        const uint32_t v_ = (uint32_t)_mm_extract_epi32(p, i);                                                     \
+        memcpy(dst + (size_t)(uint32_t)_mm_extract_epi32(a, i) * 4, &v_, 4);                                       \
+    } while (0)
+#define QUAD(j)                                                                                                    \
+    do {                                                                                                           \
+        const __m128i a_ = _mm512_extracti32x4_epi32(at, j), p_ = _mm512_extracti32x4_epi32(px, j);                \
+        PUT(a_, p_, 0);                                                                                            \
+        PUT(a_, p_, 1);                                                                                            \
+        PUT(a_, p_, 2);                                                                                            \
+        PUT(a_, p_, 3);                                                                                            \
+    } while (0)
+    QUAD(0);
+    QUAD(1);
+    QUAD(2);
+    QUAD(3);
+#undef QUAD
+#undef PUT
+}
+#endif
+
+/* Shades the queued pixels (x, y of lane i) for the lanes of `lanes` and
+ * writes them: the varyings of raster_impl, shade_pixel's normal, the
+ * lights, the output of sr__write_pixel. Every value is a function of the
+ * pixel alone, so gathering pixels of different rows into one batch
+ * changes no bit. */
+PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes,
+                       sr__counters *c, const unsigned F)
+{
+    const sr__shader *sh = rs->shader;
+    sr_framebuffer *fb = rs->fb;
+    const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), half = PL_SET1(0.5f);
+    const unsigned npass = PL_COUNT(lanes);
+    /* dx and dy exactly as the scalar loop forms them, then the planes */
+    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), pt->ox);
+    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), pt->oy);
+    PL_V b1 = PL_ADD(PL_ADD(pt->m10, PL_MUL(pt->m1y, dy)), PL_MUL(pt->m1x, dx));
+    PL_V b2 = PL_ADD(PL_ADD(pt->m20, PL_MUL(pt->m2y, dy)), PL_MUL(pt->m2x, dx));
+    if (F & RF_PERSPECTIVE) {
+        const PL_V q = PL_ADD(PL_ADD(pt->q0, PL_MUL(pt->qy, dy)), PL_MUL(pt->qx, dx));
+        const PL_V r = PL_DIV(one, q);
+        b1 = PL_MUL(b1, r);
+        b2 = PL_MUL(b2, r);
+    }
+    v3q N = v3q_add(v3q_add(pt->n0, v3q_scale(pt->n1, b1)), v3q_scale(pt->n2, b2));
+    const v3q P = pt->has_p ? v3q_add(v3q_add(pt->p0, v3q_scale(pt->p1, b1)), v3q_scale(pt->p2, b2))
+                            : (v3q){zero, zero, zero};
+    PL_V ok;
+    if (pt->renorm) {
+        N = v3q_normalize(N, pt->face, &ok);
+    } else {
+        const PL_V d = v3q_dot(N, N);
+        ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
+        N = v3q_sel(ok, N, pt->face);
+    }
+    const v3q view_inf = {zero, zero, one};
+    v3q V = view_inf;
+    if (sh->local_viewer) {
+        const PL_V minus0 = PL_SET1(-0.0f);
+        const v3q E = {PL_XOR(P.x, minus0), PL_XOR(P.y, minus0), PL_XOR(P.z, minus0)};
+        V = v3q_normalize(E, view_inf, &ok);
+    }
+    v3q col = pt->base;
+    for (int i = 0; i < sh->light_count; i++) {
+        lane_light tmp;
+        const lane_light *ll = pt->cache + i;
+        if (i >= LANE_LIGHTS) {
+            lane_light_load(&tmp, &sh->lights[i]);
+            ll = &tmp;
+        }
+        col = v3q_add(col, lanes_light(sh, &sh->lights[i], ll, N, P, V, lanes, npass, c));
+    }
+    /* sr__sat (NaN -> 0), then sr__unorm8 */
+    const PL_V sat[3] = {PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),
+                           PL_MIN(PL_MAX(col.z, zero), one)};
+    const PL_I px = PL_ORI(PL_ORI(lanes_unorm8(sat[0]), PL_SLLI(lanes_unorm8(sat[1]), 8)),
+                                    PL_ORI(PL_SLLI(lanes_unorm8(sat[2]), 16), PL_SET1I((int)0xff000000u)));
+    const size_t width = (size_t)fb->width;
+#if PL_W >= 16
+    if (lanes == PL_ALL && !fb->color) {
+        /* pixel indices in int32 lanes (y * width + x < 2^30:
+         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
+        const PL_I at = PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi);
+#if PL_W == 16
+        put16(fb->rgba8, at, px);
+#else
+        put16(fb->rgba8, at.a, px.a);
+        put16(fb->rgba8, at.b, px.b);
+#endif
+        return;
+    }
+#elif defined PL_MULLOI
+    if (lanes == PL_ALL && !fb->color) {
+        /* pixel indices in int32 lanes (y * width + x < 2^30:
+         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
+        int32_t at32[PL_W];
+        PL_STOREUI(at32, PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi));
+        uint32_t out[PL_W], *dst = (uint32_t *)(void *)fb->rgba8;
+        PL_STOREUI(out, px);
+        for (int i = 0; i < PL_W; i++) memcpy(dst + at32[i], &out[i], 4);
+        return;
+    }
+#endif
+    uint32_t out[PL_W];
+    PL_STOREUI(out, px);
+    int32_t xs[PL_W], ys[PL_W];
+    PL_STOREUI(xs, xi);
+    PL_STOREUI(ys, yi);
+    size_t at[PL_W];
+    for (int i = 0; i < PL_W; i++) at[i] = (size_t)ys[i] * width + (size_t)xs[i];
+    if (lanes == PL_ALL) {
+        for (int i = 0; i < PL_W; i++) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    } else {
+        for (int i = 0; i < PL_W; i++)
+            if (lanes >> i & 1) memcpy(fb->rgba8 + at[i] * 4, &out[i], 4);
+    }
+    if (fb->color) {
+        float f[3][PL_W];
+        for (int k = 0; k < 3; k++) PL_STOREU(f[k], sat[k]);
+        for (int i = 0; i < PL_W; i++)
+            if (lanes >> i & 1)
+                for (int k = 0; k < 3; k++) fb->color[at[i] * 3 + (size_t)k] = f[k][i];
+    }
+}
+
