@@ -10,8 +10,6 @@
 #define SOFTRAST_LANES_ONCE
 /* popcount of 4 bits without POPCNT (baseline x86-64) */
 static inline unsigned count4(unsigned mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
-/* lights beyond this many are broadcast per batch rather than per triangle */
-#define LANE_LIGHTS 4
 #endif
 
 #if SR__LANES_W == 4

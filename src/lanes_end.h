@@ -63,13 +63,9 @@
 #undef v3q_normalize
 #undef lanes_powf
 #undef lanes_pow_spec
-#undef lane_light
-#undef lane_light_load
 #undef lanes_light
 /* phong_lanes.h */
 #undef lanes_unorm8
-#undef phong_tri
-#undef phong_tri_init
 #undef phong_batch
 #undef put16
 #undef pow_spec_run

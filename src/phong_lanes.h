@@ -6,8 +6,6 @@
  * path's expressions in the same order (tests/test_raster_phong.c compares
  * the bytes and the float colours). lanes_end.h undoes its names. */
 #define lanes_unorm8 PL(lanes_unorm8)
-#define phong_tri PL(phong_tri)
-#define phong_tri_init PL(phong_tri_init)
 #define phong_batch PL(phong_batch)
 #define put16 PL(put16)
 #define pow_spec_run PL(pow_spec_run)
@@ -32,37 +30,38 @@ PL_TARGET static void pow_spec_run(const sr__shader *sh, const float *base, floa
     }
 }
 
-/* A triangle's constants for the Phong lanes, broadcast once. */
-typedef struct phong_tri {
-    v3q n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
-    v3q face, base;
-    PL_V ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
+#ifndef SOFTRAST_PHONG_TRI_ONCE
+#define SOFTRAST_PHONG_TRI_ONCE
+/* A triangle's constants for the Phong lanes, in scalars: the batch
+ * broadcasts each where it uses it (a broadcast from memory costs a load,
+ * as a vector would; per-triangle vectors cost ~60 stores a triangle). */
+typedef struct sr__phong_tri {
+    sr_vec3 n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
+    sr_vec3 face, base;
+    float ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
     bool has_p, renorm;
-    lane_light cache[LANE_LIGHTS];
-} phong_tri;
+} sr__phong_tri;
 
-/* The triangle's constants, broadcast. */
-PL_FN void phong_tri_init(phong_tri *pt, const sr__raster_state *rs, const sr__tri *tri)
+static void sr__phong_tri_init(sr__phong_tri *pt, const sr__raster_state *rs, const sr__tri *tri)
 {
-    const sr__shader *sh = rs->shader;
     const sr_plan *pl = rs->plan;
     pt->has_p = pl->off_position >= 0;
     pt->renorm = rs->renormalize;
-    for (int i = 0; i < sh->light_count && i < LANE_LIGHTS; i++) lane_light_load(&pt->cache[i], &sh->lights[i]);
     const int on = pl->off_normal, op = pt->has_p ? pl->off_position : 0;
-    pt->n0 = v3q_set(sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]));
-    pt->n1 = v3q_set(sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]));
-    pt->n2 = v3q_set(sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]));
-    pt->p0 = v3q_set(sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]));
-    pt->p1 = v3q_set(sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]));
-    pt->p2 = v3q_set(sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]));
-    pt->face = v3q_set(tri->face_normal);
-    pt->base = v3q_set(sh->base);
-    pt->ox = PL_SET1(tri->ox), pt->oy = PL_SET1(tri->oy);
-    pt->m10 = PL_SET1(tri->m10), pt->m1x = PL_SET1(tri->m1x), pt->m1y = PL_SET1(tri->m1y);
-    pt->m20 = PL_SET1(tri->m20), pt->m2x = PL_SET1(tri->m2x), pt->m2y = PL_SET1(tri->m2y);
-    pt->q0 = PL_SET1(tri->q0), pt->qx = PL_SET1(tri->qx), pt->qy = PL_SET1(tri->qy);
+    pt->n0 = sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]);
+    pt->n1 = sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]);
+    pt->n2 = sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]);
+    pt->p0 = sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]);
+    pt->p1 = sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]);
+    pt->p2 = sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]);
+    pt->face = tri->face_normal;
+    pt->base = rs->shader->base;
+    pt->ox = tri->ox, pt->oy = tri->oy;
+    pt->m10 = tri->m10, pt->m1x = tri->m1x, pt->m1y = tri->m1y;
+    pt->m20 = tri->m20, pt->m2x = tri->m2x, pt->m2y = tri->m2y;
+    pt->q0 = tri->q0, pt->qx = tri->qx, pt->qy = tri->qy;
 }
+#endif
 
 #if PL_W >= 16
 /* 16 pixels px[i] stored at the pixel indices at[i], one by one: as a
@@ -96,7 +95,7 @@ PL_FN void put16(uint8_t *dst, __m512i at, __m512i px)
  * lights, the output of sr__write_pixel. Every value is a function of the
  * pixel alone, so gathering pixels of different rows into one batch
  * changes no bit. */
-PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes,
+PL_FN void phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes,
                        sr__counters *c, const unsigned F)
 {
     const sr__shader *sh = rs->shader;
@@ -104,26 +103,26 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi,
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), half = PL_SET1(0.5f);
     const unsigned npass = PL_COUNT(lanes);
     /* dx and dy exactly as the scalar loop forms them, then the planes */
-    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), pt->ox);
-    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), pt->oy);
-    PL_V b1 = PL_ADD(PL_ADD(pt->m10, PL_MUL(pt->m1y, dy)), PL_MUL(pt->m1x, dx));
-    PL_V b2 = PL_ADD(PL_ADD(pt->m20, PL_MUL(pt->m2y, dy)), PL_MUL(pt->m2x, dx));
+    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), PL_SET1(pt->ox));
+    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), PL_SET1(pt->oy));
+    PL_V b1 = PL_ADD(PL_ADD(PL_SET1(pt->m10), PL_MUL(PL_SET1(pt->m1y), dy)), PL_MUL(PL_SET1(pt->m1x), dx));
+    PL_V b2 = PL_ADD(PL_ADD(PL_SET1(pt->m20), PL_MUL(PL_SET1(pt->m2y), dy)), PL_MUL(PL_SET1(pt->m2x), dx));
     if (F & RF_PERSPECTIVE) {
-        const PL_V q = PL_ADD(PL_ADD(pt->q0, PL_MUL(pt->qy, dy)), PL_MUL(pt->qx, dx));
+        const PL_V q = PL_ADD(PL_ADD(PL_SET1(pt->q0), PL_MUL(PL_SET1(pt->qy), dy)), PL_MUL(PL_SET1(pt->qx), dx));
         const PL_V r = PL_DIV(one, q);
         b1 = PL_MUL(b1, r);
         b2 = PL_MUL(b2, r);
     }
-    v3q N = v3q_add(v3q_add(pt->n0, v3q_scale(pt->n1, b1)), v3q_scale(pt->n2, b2));
-    const v3q P = pt->has_p ? v3q_add(v3q_add(pt->p0, v3q_scale(pt->p1, b1)), v3q_scale(pt->p2, b2))
+    v3q N = v3q_add(v3q_add(v3q_set(pt->n0), v3q_scale(v3q_set(pt->n1), b1)), v3q_scale(v3q_set(pt->n2), b2));
+    const v3q P = pt->has_p ? v3q_add(v3q_add(v3q_set(pt->p0), v3q_scale(v3q_set(pt->p1), b1)), v3q_scale(v3q_set(pt->p2), b2))
                             : (v3q){zero, zero, zero};
     PL_V ok;
     if (pt->renorm) {
-        N = v3q_normalize(N, pt->face, &ok);
+        N = v3q_normalize(N, v3q_set(pt->face), &ok);
     } else {
         const PL_V d = v3q_dot(N, N);
         ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
-        N = v3q_sel(ok, N, pt->face);
+        N = v3q_sel(ok, N, v3q_set(pt->face));
     }
     const v3q view_inf = {zero, zero, one};
     v3q V = view_inf;
@@ -132,15 +131,9 @@ PL_FN void phong_batch(const sr__raster_state *rs, const phong_tri *pt, PL_I xi,
         const v3q E = {PL_XOR(P.x, minus0), PL_XOR(P.y, minus0), PL_XOR(P.z, minus0)};
         V = v3q_normalize(E, view_inf, &ok);
     }
-    v3q col = pt->base;
+    v3q col = v3q_set(pt->base);
     for (int i = 0; i < sh->light_count; i++) {
-        lane_light tmp;
-        const lane_light *ll = pt->cache + i;
-        if (i >= LANE_LIGHTS) {
-            lane_light_load(&tmp, &sh->lights[i]);
-            ll = &tmp;
-        }
-        col = v3q_add(col, lanes_light(sh, &sh->lights[i], ll, N, P, V, lanes, npass, c));
+        col = v3q_add(col, lanes_light(sh, &sh->lights[i], N, P, V, lanes, npass, c));
     }
     /* sr__sat (NaN -> 0), then sr__unorm8 */
     const PL_V sat[3] = {PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),

@@ -323,16 +323,8 @@ PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, P
 
 /* The 16-lane rows shade two batches at once (phong_batch_32: two chains
  * interleaved, see lanes_begin.h), the other widths one. */
-#if PL_W == 16
-#define phong_tri_w phong_tri_32
-#define phong_tri_init_w phong_tri_init_32
-#else
-#define phong_tri_w phong_tri
-#define phong_tri_init_w phong_tri_init
-#endif
-
 /* Queues lanes `mask` of row y (x + i in lane i), shading what is full. */
-PL_FN void phong_push(const sr__raster_state *rs, const phong_tri_w *pt, phong_queue *q, int x, int y,
+PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, int x, int y,
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     PL_I bx, by;
@@ -350,7 +342,7 @@ PL_FN void phong_push(const sr__raster_state *rs, const phong_tri_w *pt, phong_q
 }
 
 /* What the queue holds at the triangle's end. */
-PL_FN void phong_drain(const sr__raster_state *rs, const phong_tri_w *pt, phong_queue *q, sr__counters *c,
+PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
                        const unsigned F)
 {
     const unsigned tail = (1u << q->n) - 1u;
@@ -368,7 +360,7 @@ PL_FN void phong_drain(const sr__raster_state *rs, const phong_tri_w *pt, phong_
  * n lanes exist): the depth test of the lanes of `inside`, the depth write,
  * the passing lanes appended to the queue (and a batch shaded when it is
  * full). Returns the lanes that passed. */
-PL_FN unsigned phong_group(const sr__raster_state *rs, const phong_tri_w *pt, phong_queue *q, float *depth, int n,
+PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, float *depth, int n,
                            PL_V cx, PL_V ox, PL_V zr, PL_V zx, PL_V inside, int x, int y, bool always, bool lequal,
                            bool dwrite, sr__counters *c, const unsigned F)
 {
@@ -410,8 +402,8 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     const bool always = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_ALWAYS;
     const bool lequal = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_LEQUAL;
     const bool dwrite = (F & RF_LESS) ? true : rs->depth_write;
-    phong_tri_w pt;
-    phong_tri_init_w(&pt, rs, tri);
+    sr__phong_tri pt;
+    sr__phong_tri_init(&pt, rs, tri);
     const PL_V ox = PL_SET1(tri->ox), zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     const size_t width = (size_t)fb->width;
     phong_queue q;
@@ -468,8 +460,6 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef rows_phong_simd
 #undef phong_push
 #undef phong_drain
-#undef phong_tri_w
-#undef phong_tri_init_w
 #undef phong_queue
 #undef phong_group
 #undef phong_append

@@ -21,8 +21,6 @@
 #define v3q_normalize PL(v3q_normalize)
 #define lanes_powf PL(lanes_powf)
 #define lanes_pow_spec PL(lanes_pow_spec)
-#define lane_light PL(lane_light)
-#define lane_light_load PL(lane_light_load)
 #define lanes_light PL(lanes_light)
 #define PL_ALL (~0u >> (32 - PL_W))
 
@@ -110,82 +108,59 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, unsigned lanes)
     return PL_AND(PL_GT(base, PL_ZERO()), r);
 }
 
-/* One light's broadcast constants, loaded once per triangle. */
-typedef struct lane_light {
-    v3q pos, to_light, spot_dir, half_inf, ambient, diffuse, specular;
-    PL_V k0, k1, k2, cos_cutoff, cos_inner, inner_range;
-} lane_light;
-
-PL_TARGET static void lane_light_load(lane_light *o, const sr__light *l)
-{
-    o->pos = v3q_set(l->position);
-    o->to_light = v3q_set(l->to_light);
-    o->spot_dir = v3q_set(l->spot_dir);
-    o->half_inf = v3q_set(l->half_inf);
-    o->ambient = v3q_set(l->ambient_term);
-    o->diffuse = v3q_set(l->diffuse_product);
-    o->specular = v3q_set(l->specular_product);
-    o->k0 = PL_SET1(l->k0);
-    o->k1 = PL_SET1(l->k1);
-    o->k2 = PL_SET1(l->k2);
-    o->cos_cutoff = PL_SET1(l->cos_cutoff);
-    o->cos_inner = PL_SET1(l->cos_inner);
-    o->inner_range = PL_SET1(l->cos_inner - l->cos_cutoff);
-}
-
 /* What light l adds at PL_W points (sr__shade_impl's loop body with
  * sr__light_sample and sr__gl_terms). mask: the lanes that passed the
  * depth test, for the counters and the libm lanes. */
-PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, const lane_light *ll, v3q N, v3q P, v3q V, unsigned mask,
+PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, v3q N, v3q P, v3q V, unsigned mask,
                       unsigned npass, sr__counters *c)
 {
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), minus0 = PL_SET1(-0.0f);
     v3q L;
     PL_V att = one, spot = one, lit = PL_I2F(PL_SET1I(-1));
     if (l->kind == SR_LIGHT_DIRECTIONAL) {
-        L = ll->to_light;
+        L = v3q_set(l->to_light);
     } else {
-        const v3q vp = v3q_sub(ll->pos, P);
+        const v3q vp = v3q_sub(v3q_set(l->position), P);
         const PL_V d = PL_SQRT(v3q_dot(vp, vp));
         L = v3q_and(v3q_scale(vp, PL_DIV(one, d)), PL_GT(d, PL_SET1(1e-6f)));
         if (l->attenuation) {
             c->attenuation_evals += npass;
-            const PL_V den = PL_ADD(ll->k0, PL_MUL(d, PL_ADD(ll->k1, PL_MUL(d, ll->k2))));
+            const PL_V den = PL_ADD(PL_SET1(l->k0), PL_MUL(d, PL_ADD(PL_SET1(l->k1), PL_MUL(d, PL_SET1(l->k2)))));
             att = v3q_sel1(PL_GT(den, PL_SET1(1e-30f)), PL_DIV(one, den), PL_SET1(1e30f));
         }
         if (l->cone) {
             c->spot_tests += npass;
             /* the cone test on the unclamped cosine, as sr__light_sample */
-            const PL_V sd_raw = PL_XOR(v3q_dot(L, ll->spot_dir), minus0);
-            lit = PL_GE(sd_raw, ll->cos_cutoff);
+            const PL_V sd_raw = PL_XOR(v3q_dot(L, v3q_set(l->spot_dir)), minus0);
+            lit = PL_GE(sd_raw, PL_SET1(l->cos_cutoff));
             const PL_V sd = PL_MAX(sd_raw, zero);
             PL_V f = one;
             if (l->spot_exponent != 0.0f) f = lanes_powf(sd, l->spot_exponent, mask & PL_MOVEMASK(lit));
             if (l->smooth_edge) {
-                PL_V t = PL_DIV(PL_SUB(sd, ll->cos_cutoff), ll->inner_range);
+                PL_V t = PL_DIV(PL_SUB(sd, PL_SET1(l->cos_cutoff)), PL_SET1(l->cos_inner - l->cos_cutoff));
                 t = PL_MIN(PL_MAX(t, zero), one);
                 const PL_V s =
                     PL_MUL(PL_MUL(t, t), PL_SUB(PL_SET1(3.0f), PL_MUL(PL_SET1(2.0f), t)));
-                f = v3q_sel1(PL_LT(sd, ll->cos_inner), PL_MUL(f, s), f);
+                f = v3q_sel1(PL_LT(sd, PL_SET1(l->cos_inner)), PL_MUL(f, s), f);
             }
             spot = PL_AND(lit, f);
         }
     }
     const PL_V k = PL_MUL(att, spot);
-    v3q sum = v3q_scale(ll->ambient, k); /* a_m a_l att spot, + the model terms below */
+    v3q sum = v3q_scale(v3q_set(l->ambient_term), k); /* a_m a_l att spot, + the model terms below */
     if (l->eval) {
         const unsigned nlit = l->cone ? PL_COUNT(mask & PL_MOVEMASK(lit)) : npass;
         c->light_evals[l->kind] += nlit;
         if (l->specular_on) c->specular_evals += nlit;
         const PL_V ndl = v3q_dot(N, L);
         const PL_V front = PL_AND(lit, PL_GT(ndl, zero));
-        const v3q dif = v3q_scale(v3q_and(v3q_scale(ll->diffuse, ndl), front), k);
+        const v3q dif = v3q_scale(v3q_and(v3q_scale(v3q_set(l->diffuse_product), ndl), front), k);
         v3q spe = {zero, zero, zero};
         if (l->specular_on) {
             v3q h;
             PL_V hok = front;
             if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
-                h = ll->half_inf;
+                h = v3q_set(l->half_inf);
             } else {
                 /* where 1/sqrt fails the scalar code returns no specular:
                  * those lanes are masked below, h itself needs no select */
@@ -196,7 +171,7 @@ PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, const lane_light
                 h = v3q_scale(h, PL_DIV(one, PL_SQRT(dh)));
             }
             const PL_V sp = lanes_pow_spec(v3q_dot(N, h), sh, mask & PL_MOVEMASK(hok));
-            spe = v3q_and(v3q_scale(ll->specular, sp), hok);
+            spe = v3q_and(v3q_scale(v3q_set(l->specular_product), sp), hok);
         }
         sum = v3q_add(sum, v3q_add(dif, v3q_scale(spe, k)));
     } else {

@@ -73,8 +73,6 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
     const bool light = pl->vertex_lighting; /* else: no colour varying (vertex_run checks) */
     /* vertex_one transforms the normal when it lights or passes it on */
     const bool want_n = m->normals && (light || on >= 0);
-    lane_light cache[LANE_LIGHTS];
-    for (int l = 0; l < sh->light_count && l < LANE_LIGHTS; l++) lane_light_load(&cache[l], &sh->lights[l]);
     const PL_V one = PL_SET1(1.0f), zero = PL_ZERO();
     const PL_V limit = PL_SET1(18446744073709551616.0f), magnitude = PL_I2F(PL_SET1I(0x7fffffff));
     const v3q view_inf = {zero, zero, one};
@@ -128,13 +126,7 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
             }
             col = v3q_set(sh->base);
             for (int l = 0; l < sh->light_count; l++) {
-                lane_light tmp;
-                const lane_light *ll = cache + l;
-                if (l >= LANE_LIGHTS) {
-                    lane_light_load(&tmp, &sh->lights[l]);
-                    ll = &tmp;
-                }
-                col = v3q_add(col, lanes_light(sh, &sh->lights[l], ll, N, E, V, PL_ALL, PL_W, c));
+                col = v3q_add(col, lanes_light(sh, &sh->lights[l], N, E, V, PL_ALL, PL_W, c));
             }
             if (s->draw.clamp_vertex_colors)
                 col = (v3q){PL_MIN(PL_MAX(col.x, zero), one), PL_MIN(PL_MAX(col.y, zero), one),
