@@ -57,6 +57,8 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_LOADUI(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
+#define PL_BITS(m) _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32((int)(m)), _mm_set_epi32(8, 4, 2, 1)), \
+                                                    _mm_set_epi32(8, 4, 2, 1)))
 #elif SR__LANES_W == 8
 #define PL(name) name##_8
 #define PL_TARGET __attribute__((target("avx2,bmi2,popcnt")))
@@ -103,6 +105,9 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
+#define PL_BITS(m)                                                                                                 \
+    _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)), \
+                                           _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)))
 #define PL_MULLOI _mm256_mullo_epi32
 #elif SR__LANES_W == 16
 /* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ). The templates' masks
@@ -158,6 +163,10 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_STOREUI(p, v) _mm512_storeu_si512((void *)(p), v)
 #define PL_IOTA _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_MULLOI _mm512_mullo_epi32
+/* compares and selects on bit masks (a k-register: no vector mask) */
+#define PL_BGT(a, b) ((unsigned)_mm512_cmp_ps_mask(a, b, _CMP_GT_OQ))
+#define PL_BEQ(a, b) ((unsigned)_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ))
+#define PL_BSEL(m, a, b) _mm512_mask_blend_ps((__mmask16)(m), b, a)
 #elif SR__LANES_W == 32
 /* 32 lanes as two 16-lane halves, each operation done on both: two
  * independent dependency chains interleaved instruction by instruction,
@@ -289,5 +298,12 @@ P2_FN sr__i2 p2_iota(void)
 #define PL_MULLOI p2_mulloi
 #else
 #error "SR__LANES_W must be 4, 8, 16 or 32"
+#endif
+#ifndef PL_BGT
+/* lane i of a bit mask m as a vector mask (PL_BITS), the compares' bits
+ * by movemask */
+#define PL_BGT(a, b) PL_MOVEMASK(PL_GT(a, b))
+#define PL_BEQ(a, b) PL_MOVEMASK(PL_EQ(a, b))
+#define PL_BSEL(m, a, b) PL_SEL(PL_BITS(m), a, b)
 #endif
 #include "shade_lanes.h"

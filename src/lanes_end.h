@@ -50,6 +50,10 @@
 #undef PL_STOREUI
 #undef PL_IOTA
 #undef PL_MULLOI
+#undef PL_BITS
+#undef PL_BGT
+#undef PL_BEQ
+#undef PL_BSEL
 
 #undef v3q
 #undef v3q_set

@@ -357,34 +357,34 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
 }
 
 /* One group of row y at x (x + 1/2 + i in cx; depth points at pixel x,
- * n lanes exist): the depth test of the lanes of `inside`, the depth write,
- * the passing lanes appended to the queue (and a batch shaded when it is
- * full). Returns the lanes that passed. */
+ * n lanes exist): the depth test of the lanes of bit mask `inside`, the
+ * depth write, the passing lanes queued (and shaded when a batch is full).
+ * Returns the lanes that passed. Masks as bits: at 16 lanes the compares
+ * give k-registers, and a vector mask would go there and back. */
 PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, float *depth, int n,
-                           PL_V cx, PL_V ox, PL_V zr, PL_V zx, PL_V inside, int x, int y, bool always, bool lequal,
-                           bool dwrite, sr__counters *c, const unsigned F)
+                           PL_V cx, PL_V ox, PL_V zr, PL_V zx, unsigned inside, int x, int y, bool always,
+                           bool lequal, bool dwrite, sr__counters *c, const unsigned F)
 {
     float tmpd[PL_W] = {0};
     float *dp = depth;
     if (n < PL_W) { /* the framebuffer's right edge: only n lanes exist */
         memcpy(tmpd, depth, (size_t)n * sizeof(float));
-        inside = PL_AND(inside, PL_I2F(PL_GTI(PL_SET1I(n), PL_IOTA)));
+        inside &= (1u << n) - 1u;
         dp = tmpd;
     }
     const PL_V stored = PL_LOADU(dp);
     const PL_V dx = PL_SUB(cx, ox);
     /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
     const PL_V z = PL_MIN(PL_MAX(PL_ADD(zr, PL_MUL(zx, dx)), PL_ZERO()), PL_SET1(1.0f));
-    PL_V pass = inside;
+    unsigned mask = inside;
     if (!always) {
-        PL_V t = PL_GT(z, stored);
-        if (lequal) t = PL_OR(t, PL_EQ(z, stored));
-        pass = PL_AND(pass, t);
+        unsigned t = PL_BGT(z, stored);
+        if (lequal) t |= PL_BEQ(z, stored);
+        mask &= t;
     }
-    const unsigned mask = PL_MOVEMASK(pass);
     if (!mask) return 0;
     if (dwrite) {
-        PL_STOREU(dp, PL_SEL(pass, z, stored));
+        PL_STOREU(dp, PL_BSEL(mask, z, stored));
         if (n < PL_W) memcpy(depth, tmpd, (size_t)n * sizeof(float));
     }
     phong_push(rs, pt, q, x, y, mask, c, F);
@@ -422,13 +422,13 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
             PL_V cx = cx0;
             float *dp = fb->depth + (size_t)y * width + (size_t)cv.gx0;
             for (int g = 0, x = cv.gx0; g < cv.groups; g++, x += PL_W) {
-                const PL_I in = PL_GTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
-                const int m = PL_MOVEMASK(PL_I2F(in));
+                /* inside: no sign bit in e0 | e1 | e2 */
+                const unsigned m = ~PL_MOVEMASK(PL_I2F(PL_ORI(PL_ORI(e0, e1), e2))) & PL_ALL;
                 if (m) {
                     tested += PL_COUNT(m);
                     /* cover_init: no group of the walk sticks out of the row */
-                    passed += phong_group(rs, &pt, &q, dp, PL_W, cx, ox, zr, zx, PL_I2F(in), x, y, always, lequal,
-                                          dwrite, c, F);
+                    passed += phong_group(rs, &pt, &q, dp, PL_W, cx, ox, zr, zx, m, x, y, always, lequal, dwrite, c,
+                                          F);
                 }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
                 e1 = PL_ADDI(e1, cv.gstep[1]);
@@ -448,7 +448,8 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
             for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
                 const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
                 passed += phong_group(rs, &pt, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), ox, zr, zx,
-                                      PL_I2F(edge_mask(x, xa, xb)), x, y, always, lequal, dwrite, c, F);
+                                      PL_MOVEMASK(PL_I2F(edge_mask(x, xa, xb))), x, y, always, lequal, dwrite, c,
+                                      F);
             }
         }
     }
