@@ -57,8 +57,8 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_LOADUI(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
-#define PL_BITS(m) _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32((int)(m)), _mm_set_epi32(8, 4, 2, 1)), \
-                                                    _mm_set_epi32(8, 4, 2, 1)))
+#define PL_BIT_LANES _mm_set_epi32(8, 4, 2, 1)
+#define PL_BITS(m) PL_I2F(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #elif SR__LANES_W == 8
 #define PL(name) name##_8
 #define PL_TARGET __attribute__((target("avx2,bmi2,popcnt")))
@@ -105,9 +105,8 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_LOADUI(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 #define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
-#define PL_BITS(m)                                                                                                 \
-    _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)), \
-                                           _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)))
+#define PL_BIT_LANES _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)
+#define PL_BITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #define PL_MULLOI _mm256_mullo_epi32
 #elif SR__LANES_W == 16
 /* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ). The templates' masks

@@ -51,6 +51,7 @@
 #undef PL_IOTA
 #undef PL_MULLOI
 #undef PL_BITS
+#undef PL_BIT_LANES
 #undef PL_BGT
 #undef PL_BEQ
 #undef PL_BSEL

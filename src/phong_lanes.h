@@ -94,9 +94,11 @@ PL_FN void put16(uint8_t *dst, __m512i at, __m512i px)
  * writes them: the varyings of raster_impl, shade_pixel's normal, the
  * lights, the output of sr__write_pixel. Every value is a function of the
  * pixel alone, so gathering pixels of different rows into one batch
- * changes no bit. */
-PL_FN void phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes,
-                       sr__counters *c, const unsigned F)
+ * changes no bit. Not inlined: the walks that call it keep their registers
+ * (measured: no slower); unused at 16 lanes, whose rows call the 32. */
+SR__NOINLINE PL_TARGET __attribute__((unused)) static void
+phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes, sr__counters *c,
+            const unsigned F)
 {
     const sr__shader *sh = rs->shader;
     sr_framebuffer *fb = rs->fb;
@@ -113,9 +115,10 @@ PL_FN void phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I
         b1 = PL_MUL(b1, r);
         b2 = PL_MUL(b2, r);
     }
-    v3q N = v3q_add(v3q_add(v3q_set(pt->n0), v3q_scale(v3q_set(pt->n1), b1)), v3q_scale(v3q_set(pt->n2), b2));
-    const v3q P = pt->has_p ? v3q_add(v3q_add(v3q_set(pt->p0), v3q_scale(v3q_set(pt->p1), b1)), v3q_scale(v3q_set(pt->p2), b2))
-                            : (v3q){zero, zero, zero};
+#define PLANE(v0, d1, d2) v3q_add(v3q_add(v3q_set(v0), v3q_scale(v3q_set(d1), b1)), v3q_scale(v3q_set(d2), b2))
+    v3q N = PLANE(pt->n0, pt->n1, pt->n2);
+    const v3q P = pt->has_p ? PLANE(pt->p0, pt->p1, pt->p2) : (v3q){zero, zero, zero};
+#undef PLANE
     PL_V ok;
     if (pt->renorm) {
         N = v3q_normalize(N, v3q_set(pt->face), &ok);
