@@ -4,7 +4,10 @@
  * raster_lanes.h, the vertex stage's lanes in vertex.c), then lanes_end.h.
  * Every arithmetic operation is one intrinsic with IEEE single-precision
  * semantics (no FMA, no approximations), so each width computes the scalar
- * code's exact bits. */
+ * code's exact bits. Masks have their own type, PL_M (the compares' result;
+ * a vector at 4 and 8 lanes, a k-register at 16): PL_MAND/PL_MOR combine
+ * them, PL_MASKZ(m, v) keeps v where m (+0 elsewhere), PL_MASKZN where not
+ * m, PL_SEL(m, a, b) selects, PL_MBITS gives lane i's flag as bit i. */
 #include "simd.h"
 #ifndef SOFTRAST_LANES_ONCE
 #define SOFTRAST_LANES_ONCE
@@ -49,8 +52,16 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_F2I _mm_castps_si128
 #define PL_I2F _mm_castsi128_ps
 #define PL_ADDI _mm_add_epi32
-#define PL_LTI(a, b) _mm_cmpgt_epi32(b, a)
-#define PL_GTI _mm_cmpgt_epi32
+#define PL_M __m128
+#define PL_MGTI(a, b) _mm_castsi128_ps(_mm_cmpgt_epi32(a, b))
+#define PL_MAND _mm_and_ps
+#define PL_MOR _mm_or_ps
+#define PL_MTRUE() _mm_castsi128_ps(_mm_set1_epi32(-1))
+#define PL_MBITS(m) ((unsigned)_mm_movemask_ps(m))
+#define PL_MASKZ(m, v) _mm_and_ps(m, v)
+#define PL_MASKZN(m, v) _mm_andnot_ps(m, v)
+#define PL_MASKZI(m, v) _mm_and_si128(_mm_castps_si128(m), v)
+#define PL_MASKZNI(m, v) _mm_andnot_si128(_mm_castps_si128(m), v)
 #define PL_SEL(m, a, b) _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b))
 #define PL_SUBI _mm_sub_epi32
 #define PL_ANDNOTI _mm_andnot_si128
@@ -58,7 +69,7 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_STOREUI(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define PL_IOTA _mm_set_epi32(3, 2, 1, 0)
 #define PL_BIT_LANES _mm_set_epi32(8, 4, 2, 1)
-#define PL_BITS(m) PL_I2F(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
+#define PL_MFROMBITS(m) PL_I2F(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #elif SR__LANES_W == 8
 #define PL(name) name##_8
 #define PL_TARGET __attribute__((target("avx2,bmi2,popcnt")))
@@ -97,8 +108,16 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_F2I _mm256_castps_si256
 #define PL_I2F _mm256_castsi256_ps
 #define PL_ADDI _mm256_add_epi32
-#define PL_LTI(a, b) _mm256_cmpgt_epi32(b, a)
-#define PL_GTI _mm256_cmpgt_epi32
+#define PL_M __m256
+#define PL_MGTI(a, b) _mm256_castsi256_ps(_mm256_cmpgt_epi32(a, b))
+#define PL_MAND _mm256_and_ps
+#define PL_MOR _mm256_or_ps
+#define PL_MTRUE() _mm256_castsi256_ps(_mm256_set1_epi32(-1))
+#define PL_MBITS(m) ((unsigned)_mm256_movemask_ps(m))
+#define PL_MASKZ(m, v) _mm256_and_ps(m, v)
+#define PL_MASKZN(m, v) _mm256_andnot_ps(m, v)
+#define PL_MASKZI(m, v) _mm256_and_si256(_mm256_castps_si256(m), v)
+#define PL_MASKZNI(m, v) _mm256_andnot_si256(_mm256_castps_si256(m), v)
 #define PL_SEL(m, a, b) _mm256_blendv_ps(b, a, m) /* m: all-ones or all-zero lanes */
 #define PL_SUBI _mm256_sub_epi32
 #define PL_ANDNOTI _mm256_andnot_si256
@@ -106,7 +125,7 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_BIT_LANES _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)
-#define PL_BITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
+#define PL_MFROMBITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #define PL_MULLOI _mm256_mullo_epi32
 #elif SR__LANES_W == 16
 /* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ). The templates' masks
@@ -131,16 +150,14 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_ANDNOT _mm512_andnot_ps
 #define PL_OR _mm512_or_ps
 #define PL_XOR _mm512_xor_ps
-#define PL_KTOV(k) _mm512_castsi512_ps(_mm512_movm_epi32(k))
-#define PL_VTOK(m) _mm512_movepi32_mask(_mm512_castps_si512(m))
 /* the ordered predicates: false on NaN, as cmpltps and friends */
-#define PL_GT(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_GT_OQ))
-#define PL_LT(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ))
-#define PL_GE(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_GE_OQ))
-#define PL_EQ(a, b) PL_KTOV(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ))
+#define PL_GT(a, b) _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ)
+#define PL_LT(a, b) _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ)
+#define PL_GE(a, b) _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ)
+#define PL_EQ(a, b) _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ)
 #define PL_SET1 _mm512_set1_ps
 #define PL_ZERO _mm512_setzero_ps
-#define PL_MOVEMASK(m) ((unsigned)PL_VTOK(m))
+#define PL_MOVEMASK(m) ((unsigned)_mm512_movepi32_mask(_mm512_castps_si512(m)))
 #define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m)))
 #define PL_LOADU _mm512_loadu_ps
 #define PL_STOREU _mm512_storeu_ps
@@ -153,19 +170,24 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_F2I _mm512_castps_si512
 #define PL_I2F _mm512_castsi512_ps
 #define PL_ADDI _mm512_add_epi32
-#define PL_LTI(a, b) _mm512_movm_epi32(_mm512_cmplt_epi32_mask(a, b))
-#define PL_GTI(a, b) _mm512_movm_epi32(_mm512_cmpgt_epi32_mask(a, b))
-#define PL_SEL(m, a, b) _mm512_mask_blend_ps(PL_VTOK(m), b, a)
+#define PL_M __mmask16
+#define PL_MGTI(a, b) _mm512_cmpgt_epi32_mask(a, b)
+#define PL_MAND _kand_mask16
+#define PL_MOR _kor_mask16
+#define PL_MTRUE() ((__mmask16)0xffff)
+#define PL_MBITS(m) ((unsigned)(m))
+#define PL_MFROMBITS(m) ((__mmask16)(m))
+#define PL_MASKZ(m, v) _mm512_maskz_mov_ps(m, v)
+#define PL_MASKZN(m, v) _mm512_maskz_mov_ps(_knot_mask16(m), v)
+#define PL_MASKZI(m, v) _mm512_maskz_mov_epi32(m, v)
+#define PL_MASKZNI(m, v) _mm512_maskz_mov_epi32(_knot_mask16(m), v)
+#define PL_SEL(m, a, b) _mm512_mask_blend_ps(m, b, a)
 #define PL_SUBI _mm512_sub_epi32
 #define PL_ANDNOTI _mm512_andnot_si512
 #define PL_LOADUI(p) _mm512_loadu_si512((const void *)(p))
 #define PL_STOREUI(p, v) _mm512_storeu_si512((void *)(p), v)
 #define PL_IOTA _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_MULLOI _mm512_mullo_epi32
-/* compares and selects on bit masks (a k-register: no vector mask) */
-#define PL_BGT(a, b) ((unsigned)_mm512_cmp_ps_mask(a, b, _CMP_GT_OQ))
-#define PL_BEQ(a, b) ((unsigned)_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ))
-#define PL_BSEL(m, a, b) _mm512_mask_blend_ps((__mmask16)(m), b, a)
 #elif SR__LANES_W == 32
 /* 32 lanes as two 16-lane halves, each operation done on both: two
  * independent dependency chains interleaved instruction by instruction,
@@ -204,21 +226,43 @@ P2_BIN(p2_subi, sr__i2, _mm512_sub_epi32)
 P2_BIN(p2_andnoti, sr__i2, _mm512_andnot_si512)
 P2_BIN(p2_mulloi, sr__i2, _mm512_mullo_epi32)
 #undef P2_BIN
+typedef struct sr__m2 {
+    __mmask16 a, b;
+} sr__m2;
 #define P2_CMP(name, pred)                                                                                         \
-    P2_FN sr__v2 name(sr__v2 x, sr__v2 y)                                                                          \
+    P2_FN sr__m2 name(sr__v2 x, sr__v2 y)                                                                          \
     {                                                                                                              \
-        return (sr__v2){_mm512_castsi512_ps(_mm512_movm_epi32(_mm512_cmp_ps_mask(x.a, y.a, pred))),                \
-                        _mm512_castsi512_ps(_mm512_movm_epi32(_mm512_cmp_ps_mask(x.b, y.b, pred)))};               \
+        return (sr__m2){_mm512_cmp_ps_mask(x.a, y.a, pred), _mm512_cmp_ps_mask(x.b, y.b, pred)};                   \
     }
 P2_CMP(p2_gt, _CMP_GT_OQ)
 P2_CMP(p2_lt, _CMP_LT_OQ)
 P2_CMP(p2_ge, _CMP_GE_OQ)
 P2_CMP(p2_eq, _CMP_EQ_OQ)
 #undef P2_CMP
-P2_FN sr__i2 p2_gti(sr__i2 x, sr__i2 y)
+P2_FN sr__m2 p2_mgti(sr__i2 x, sr__i2 y)
 {
-    return (sr__i2){_mm512_movm_epi32(_mm512_cmpgt_epi32_mask(x.a, y.a)),
-                    _mm512_movm_epi32(_mm512_cmpgt_epi32_mask(x.b, y.b))};
+    return (sr__m2){_mm512_cmpgt_epi32_mask(x.a, y.a), _mm512_cmpgt_epi32_mask(x.b, y.b)};
+}
+P2_FN sr__m2 p2_mand(sr__m2 x, sr__m2 y) { return (sr__m2){_kand_mask16(x.a, y.a), _kand_mask16(x.b, y.b)}; }
+P2_FN sr__m2 p2_mor(sr__m2 x, sr__m2 y) { return (sr__m2){_kor_mask16(x.a, y.a), _kor_mask16(x.b, y.b)}; }
+P2_FN sr__m2 p2_mtrue(void) { return (sr__m2){0xffff, 0xffff}; }
+P2_FN unsigned p2_mbits(sr__m2 m) { return (unsigned)m.a | (unsigned)m.b << 16; }
+P2_FN sr__m2 p2_mfrombits(unsigned m) { return (sr__m2){(__mmask16)m, (__mmask16)(m >> 16)}; }
+P2_FN sr__v2 p2_maskz(sr__m2 m, sr__v2 v)
+{
+    return (sr__v2){_mm512_maskz_mov_ps(m.a, v.a), _mm512_maskz_mov_ps(m.b, v.b)};
+}
+P2_FN sr__v2 p2_maskzn(sr__m2 m, sr__v2 v)
+{
+    return (sr__v2){_mm512_maskz_mov_ps(_knot_mask16(m.a), v.a), _mm512_maskz_mov_ps(_knot_mask16(m.b), v.b)};
+}
+P2_FN sr__i2 p2_maskzi(sr__m2 m, sr__i2 v)
+{
+    return (sr__i2){_mm512_maskz_mov_epi32(m.a, v.a), _mm512_maskz_mov_epi32(m.b, v.b)};
+}
+P2_FN sr__i2 p2_maskzni(sr__m2 m, sr__i2 v)
+{
+    return (sr__i2){_mm512_maskz_mov_epi32(_knot_mask16(m.a), v.a), _mm512_maskz_mov_epi32(_knot_mask16(m.b), v.b)};
 }
 P2_FN sr__v2 p2_sqrt(sr__v2 x) { return (sr__v2){_mm512_sqrt_ps(x.a), _mm512_sqrt_ps(x.b)}; }
 P2_FN sr__v2 p2_set1(float f) { return (sr__v2){_mm512_set1_ps(f), _mm512_set1_ps(f)}; }
@@ -241,10 +285,9 @@ P2_FN sr__i2 p2_ftoi(sr__v2 x) { return (sr__i2){_mm512_cvttps_epi32(x.a), _mm51
 P2_FN sr__i2 p2_slli(sr__i2 x, unsigned n) { return (sr__i2){_mm512_slli_epi32(x.a, n), _mm512_slli_epi32(x.b, n)}; }
 P2_FN sr__i2 p2_f2i(sr__v2 x) { return (sr__i2){_mm512_castps_si512(x.a), _mm512_castps_si512(x.b)}; }
 P2_FN sr__v2 p2_i2f(sr__i2 x) { return (sr__v2){_mm512_castsi512_ps(x.a), _mm512_castsi512_ps(x.b)}; }
-P2_FN sr__v2 p2_sel(sr__v2 m, sr__v2 x, sr__v2 y)
+P2_FN sr__v2 p2_sel(sr__m2 m, sr__v2 x, sr__v2 y)
 {
-    return (sr__v2){_mm512_mask_blend_ps(_mm512_movepi32_mask(_mm512_castps_si512(m.a)), y.a, x.a),
-                    _mm512_mask_blend_ps(_mm512_movepi32_mask(_mm512_castps_si512(m.b)), y.b, x.b)};
+    return (sr__v2){_mm512_mask_blend_ps(m.a, y.a, x.a), _mm512_mask_blend_ps(m.b, y.b, x.b)};
 }
 P2_FN sr__i2 p2_iota(void)
 {
@@ -286,8 +329,17 @@ P2_FN sr__i2 p2_iota(void)
 #define PL_F2I p2_f2i
 #define PL_I2F p2_i2f
 #define PL_ADDI p2_addi
-#define PL_LTI(a, b) p2_gti(b, a)
-#define PL_GTI p2_gti
+#define PL_M sr__m2
+#define PL_MGTI p2_mgti
+#define PL_MAND p2_mand
+#define PL_MOR p2_mor
+#define PL_MTRUE p2_mtrue
+#define PL_MBITS p2_mbits
+#define PL_MFROMBITS p2_mfrombits
+#define PL_MASKZ p2_maskz
+#define PL_MASKZN p2_maskzn
+#define PL_MASKZI p2_maskzi
+#define PL_MASKZNI p2_maskzni
 #define PL_SEL p2_sel
 #define PL_SUBI p2_subi
 #define PL_ANDNOTI p2_andnoti
@@ -298,11 +350,5 @@ P2_FN sr__i2 p2_iota(void)
 #else
 #error "SR__LANES_W must be 4, 8, 16 or 32"
 #endif
-#ifndef PL_BGT
-/* lane i of a bit mask m as a vector mask (PL_BITS), the compares' bits
- * by movemask */
-#define PL_BGT(a, b) PL_MOVEMASK(PL_GT(a, b))
-#define PL_BEQ(a, b) PL_MOVEMASK(PL_EQ(a, b))
-#define PL_BSEL(m, a, b) PL_SEL(PL_BITS(m), a, b)
-#endif
+
 #include "shade_lanes.h"

@@ -7,8 +7,6 @@
 #undef PL_FN
 #undef PL_TARGET
 #undef PL_TARGETS
-#undef PL_KTOV
-#undef PL_VTOK
 #undef PL_V
 #undef PL_I
 #undef PL_ADD
@@ -41,8 +39,17 @@
 #undef PL_F2I
 #undef PL_I2F
 #undef PL_ADDI
-#undef PL_LTI
-#undef PL_GTI
+#undef PL_M
+#undef PL_MGTI
+#undef PL_MAND
+#undef PL_MOR
+#undef PL_MTRUE
+#undef PL_MBITS
+#undef PL_MFROMBITS
+#undef PL_MASKZ
+#undef PL_MASKZN
+#undef PL_MASKZI
+#undef PL_MASKZNI
 #undef PL_SEL
 #undef PL_SUBI
 #undef PL_ANDNOTI
@@ -50,11 +57,7 @@
 #undef PL_STOREUI
 #undef PL_IOTA
 #undef PL_MULLOI
-#undef PL_BITS
 #undef PL_BIT_LANES
-#undef PL_BGT
-#undef PL_BEQ
-#undef PL_BSEL
 
 #undef v3q
 #undef v3q_set

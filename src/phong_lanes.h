@@ -14,7 +14,7 @@
 PL_FN PL_I lanes_unorm8(PL_V c)
 {
     const PL_V half = PL_SET1(0.5f), v = PL_MUL(c, PL_SET1(255.0f));
-    return PL_ANDI(PL_FTOI(PL_ADD(v, half)), PL_F2I(PL_GE(v, half)));
+    return PL_MASKZI(PL_GE(v, half), PL_FTOI(PL_ADD(v, half)));
 }
 
 /* lanes_pow_spec over n values, PL_W at a time (sr__pow_spec_lanes: the
@@ -119,12 +119,12 @@ phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I y
     v3q N = PLANE(pt->n0, pt->n1, pt->n2);
     const v3q P = pt->has_p ? PLANE(pt->p0, pt->p1, pt->p2) : (v3q){zero, zero, zero};
 #undef PLANE
-    PL_V ok;
+    PL_M ok;
     if (pt->renorm) {
         N = v3q_normalize(N, v3q_set(pt->face), &ok);
     } else {
         const PL_V d = v3q_dot(N, N);
-        ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
+        ok = PL_MAND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
         N = v3q_sel(ok, N, v3q_set(pt->face));
     }
     const v3q view_inf = {zero, zero, one};

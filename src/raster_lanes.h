@@ -45,11 +45,11 @@ typedef struct cover {
     int gx0, groups;
 } cover;
 
-/* Lanes x + i with lo <= x + i <= hi, as a vector mask. */
-PL_FN PL_I edge_mask(int x, int lo, int hi)
+/* Lanes x + i with lo <= x + i <= hi. */
+PL_FN PL_M edge_mask(int x, int lo, int hi)
 {
     const PL_I xi = PL_ADDI(PL_SET1I(x), PL_IOTA);
-    return PL_ANDI(PL_GTI(xi, PL_SET1I(lo - 1)), PL_GTI(PL_SET1I(hi + 1), xi));
+    return PL_MAND(PL_MGTI(xi, PL_SET1I(lo - 1)), PL_MGTI(PL_SET1I(hi + 1), xi));
 }
 
 /* false when the walk cannot be used: a side of [x0, x1] cuts the box off
@@ -101,7 +101,7 @@ typedef struct color_consts {
 /* The pixels of `inside` in the group at depth / dst (x + 1/2 + i in cx):
  * depth test, then the colour of the lanes that pass. Returns the number of
  * lanes that passed. */
-PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL_V cx, PL_V inside, const unsigned F)
+PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL_V cx, PL_M inside, const unsigned F)
 {
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f);
     const PL_V stored = PL_LOADU(depth);
@@ -109,14 +109,14 @@ PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL
     const PL_V dx = PL_SUB(cx, k->ox);
     /* clamped to [0, 1] as in the scalar loop (NaN -> 0) */
     const PL_V z = PL_MIN(PL_MAX(PL_ADD(k->zr, PL_MUL(k->zx, dx)), zero), one);
-    PL_V pass = inside;
+    PL_M pass = inside;
     const bool always = (F & RF_LESS) ? false : k->always, lequal = (F & RF_LESS) ? false : k->lequal;
     if (!always) {
-        PL_V t = PL_GT(z, stored);
-        if (lequal) t = PL_OR(t, PL_EQ(z, stored));
-        pass = PL_AND(pass, t);
+        PL_M t = PL_GT(z, stored);
+        if (lequal) t = PL_MOR(t, PL_EQ(z, stored));
+        pass = PL_MAND(pass, t);
     }
-    const unsigned mask = PL_MOVEMASK(pass);
+    const unsigned mask = PL_MBITS(pass);
     if (!mask) return 0;
     if ((F & RF_LESS) || k->dwrite) PL_STOREU(depth, PL_SEL(pass, z, stored));
     /* three named channels, no array: -O2 keeps them in registers */
@@ -145,13 +145,13 @@ PL_FN unsigned color_group(const color_consts *k, float *depth, uint8_t *dst, PL
 /* A group that sticks out of the row at the framebuffer's right edge (only
  * the lanes below n exist): through copies, lane by lane. */
 PL_TARGET static unsigned color_group_edge(const color_consts *k, float *depth, uint8_t *dst, int n, PL_V cx,
-                                           PL_V inside, const unsigned F)
+                                           PL_M inside, const unsigned F)
 {
     float tmpd[PL_W] = {0};
     uint32_t tmpc[PL_W] = {0};
     memcpy(tmpd, depth, (size_t)n * sizeof(float));
     memcpy(tmpc, dst, (size_t)n * 4);
-    inside = PL_AND(inside, PL_I2F(PL_GTI(PL_SET1I(n), PL_IOTA)));
+    inside = PL_MAND(inside, PL_MGTI(PL_SET1I(n), PL_IOTA));
     const unsigned passed = color_group(k, tmpd, (uint8_t *)tmpc, cx, inside, F);
     memcpy(depth, tmpd, (size_t)n * sizeof(float));
     memcpy(dst, tmpc, (size_t)n * 4);
@@ -209,11 +209,11 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
             uint8_t *cp = fb->rgba8 + at * 4;
             for (int g = 0; g < cv.groups; g++) {
                 /* inside: every E_i >= 0, i.e. no sign bit in e0 | e1 | e2 */
-                const PL_I in = PL_GTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
-                const int m = PL_MOVEMASK(PL_I2F(in));
+                const PL_M in = PL_MGTI(PL_ORI(PL_ORI(e0, e1), e2), PL_SET1I(-1));
+                const unsigned m = PL_MBITS(in);
                 if (m) {
                     tested += PL_COUNT(m);
-                    passed += color_group(&k, dp, cp, cx, PL_I2F(in), F);
+                    passed += color_group(&k, dp, cp, cx, in, F);
                 }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
                 e1 = PL_ADDI(e1, cv.gstep[1]);
@@ -232,7 +232,7 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
             float *drow = fb->depth + (size_t)y * width;
             uint8_t *crow = fb->rgba8 + (size_t)y * width * 4;
             for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
-                const PL_V in = PL_I2F(edge_mask(x, xa, xb));
+                const PL_M in = edge_mask(x, xa, xb);
                 const PL_V cx = PL_ADD(PL_SET1((float)x), centre);
                 passed += x + PL_W <= fb->width
                               ? color_group(&k, drow + x, crow + (size_t)x * 4, cx, in, F)
@@ -378,13 +378,13 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__phong_tri *pt, 
     const PL_V z = PL_MIN(PL_MAX(PL_ADD(zr, PL_MUL(zx, dx)), PL_ZERO()), PL_SET1(1.0f));
     unsigned mask = inside;
     if (!always) {
-        unsigned t = PL_BGT(z, stored);
-        if (lequal) t |= PL_BEQ(z, stored);
+        unsigned t = PL_MBITS(PL_GT(z, stored));
+        if (lequal) t |= PL_MBITS(PL_EQ(z, stored));
         mask &= t;
     }
     if (!mask) return 0;
     if (dwrite) {
-        PL_STOREU(dp, PL_BSEL(mask, z, stored));
+        PL_STOREU(dp, PL_SEL(PL_MFROMBITS(mask), z, stored));
         if (n < PL_W) memcpy(depth, tmpd, (size_t)n * sizeof(float));
     }
     phong_push(rs, pt, q, x, y, mask, c, F);
@@ -448,7 +448,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
             for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
                 const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
                 passed += phong_group(rs, &pt, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), ox, zr, zx,
-                                      PL_MOVEMASK(PL_I2F(edge_mask(x, xa, xb))), x, y, always, lequal, dwrite, c,
+                                      PL_MBITS(edge_mask(x, xa, xb)), x, y, always, lequal, dwrite, c,
                                       F);
             }
         }

@@ -34,22 +34,26 @@ PL_FN v3q v3q_set(sr_vec3 v) { return (v3q){PL_SET1(v.x), PL_SET1(v.y), PL_SET1(
 PL_FN v3q v3q_add(v3q a, v3q b) { return (v3q){PL_ADD(a.x, b.x), PL_ADD(a.y, b.y), PL_ADD(a.z, b.z)}; }
 PL_FN v3q v3q_sub(v3q a, v3q b) { return (v3q){PL_SUB(a.x, b.x), PL_SUB(a.y, b.y), PL_SUB(a.z, b.z)}; }
 PL_FN v3q v3q_scale(v3q a, PL_V s) { return (v3q){PL_MUL(a.x, s), PL_MUL(a.y, s), PL_MUL(a.z, s)}; }
-PL_FN v3q v3q_and(v3q a, PL_V m) { return (v3q){PL_AND(a.x, m), PL_AND(a.y, m), PL_AND(a.z, m)}; }
+/* a where m, +0 elsewhere */
+PL_FN v3q v3q_and(v3q a, PL_M m) { return (v3q){PL_MASKZ(m, a.x), PL_MASKZ(m, a.y), PL_MASKZ(m, a.z)}; }
 /* sr_vec3_dot's order: (x x' + y y') + z z' */
 PL_FN PL_V v3q_dot(v3q a, v3q b)
 {
     return PL_ADD(PL_ADD(PL_MUL(a.x, b.x), PL_MUL(a.y, b.y)), PL_MUL(a.z, b.z));
 }
-PL_FN PL_V v3q_sel1(PL_V m, PL_V a, PL_V b) { return PL_OR(PL_AND(m, a), PL_ANDNOT(m, b)); }
-PL_FN v3q v3q_sel(PL_V m, v3q a, v3q b) { return (v3q){v3q_sel1(m, a.x, b.x), v3q_sel1(m, a.y, b.y), v3q_sel1(m, a.z, b.z)}; }
+PL_FN PL_V v3q_sel1(PL_M m, PL_V a, PL_V b) { return PL_SEL(m, a, b); }
+PL_FN v3q v3q_sel(PL_M m, v3q a, v3q b)
+{
+    return (v3q){v3q_sel1(m, a.x, b.x), v3q_sel1(m, a.y, b.y), v3q_sel1(m, a.z, b.z)};
+}
 
 /* sr_vec3_try_normalize lane by lane: v / sqrt(v.v) where 1e-30 < v.v <
  * 1e30, else fallback (written where the scalar code leaves v or
  * substitutes). *ok: the lanes that normalised. */
-PL_FN v3q v3q_normalize(v3q v, v3q fallback, PL_V *ok)
+PL_FN v3q v3q_normalize(v3q v, v3q fallback, PL_M *ok)
 {
     const PL_V d = v3q_dot(v, v);
-    *ok = PL_AND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
+    *ok = PL_MAND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
     const PL_V inv = PL_DIV(PL_SET1(1.0f), PL_SQRT(d));
     return v3q_sel(*ok, v3q_scale(v, inv), fallback);
 }
@@ -79,8 +83,8 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, unsigned lanes)
          * r below is then the first compare (the power 1 has no square; a
          * base below 1e-30 flushes its first square anyway). */
         r = base;
-        PL_V under = PL_LT(r, tiny);
-#define SQUARE(r) (r) = PL_MUL(r, r), under = PL_OR(under, PL_LT(r, tiny))
+        PL_M under = PL_LT(r, tiny);
+#define SQUARE(r) (r) = PL_MUL(r, r), under = PL_MOR(under, PL_LT(r, tiny))
         /* the usual exponents unrolled (the same squarings) */
         switch (p) {
         case 16: SQUARE(r), SQUARE(r), SQUARE(r), SQUARE(r); break;
@@ -90,7 +94,7 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, unsigned lanes)
             for (int e = p; e > 1; e >>= 1) SQUARE(r);
         }
 #undef SQUARE
-        return PL_AND(PL_GT(base, PL_ZERO()), PL_ANDNOT(under, r));
+        return PL_MASKZ(PL_GT(base, PL_ZERO()), PL_MASKZN(under, r));
     } else if (p >= 0) {
         r = PL_SET1(1.0f);
         PL_V b = base;
@@ -98,14 +102,14 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, unsigned lanes)
             if (e & 1) r = PL_MUL(r, b);
             if (e > 1) { /* the last squaring feeds nothing */
                 b = PL_MUL(b, b);
-                b = PL_ANDNOT(PL_LT(b, tiny), b);
+                b = PL_MASKZN(PL_LT(b, tiny), b);
             }
         }
     } else {
         r = lanes_powf(base, sh->shininess, lanes);
     }
-    r = PL_ANDNOT(PL_LT(r, tiny), r);
-    return PL_AND(PL_GT(base, PL_ZERO()), r);
+    r = PL_MASKZN(PL_LT(r, tiny), r);
+    return PL_MASKZ(PL_GT(base, PL_ZERO()), r);
 }
 
 /* What light l adds at PL_W points (sr__shade_impl's loop body with
@@ -116,7 +120,8 @@ PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, v3q N, v3q P, v3
 {
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), minus0 = PL_SET1(-0.0f);
     v3q L;
-    PL_V att = one, spot = one, lit = PL_I2F(PL_SET1I(-1));
+    PL_V att = one, spot = one;
+    PL_M lit = PL_MTRUE();
     if (l->kind == SR_LIGHT_DIRECTIONAL) {
         L = v3q_set(l->to_light);
     } else {
@@ -135,7 +140,7 @@ PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, v3q N, v3q P, v3
             lit = PL_GE(sd_raw, PL_SET1(l->cos_cutoff));
             const PL_V sd = PL_MAX(sd_raw, zero);
             PL_V f = one;
-            if (l->spot_exponent != 0.0f) f = lanes_powf(sd, l->spot_exponent, mask & PL_MOVEMASK(lit));
+            if (l->spot_exponent != 0.0f) f = lanes_powf(sd, l->spot_exponent, mask & PL_MBITS(lit));
             if (l->smooth_edge) {
                 PL_V t = PL_DIV(PL_SUB(sd, PL_SET1(l->cos_cutoff)), PL_SET1(l->cos_inner - l->cos_cutoff));
                 t = PL_MIN(PL_MAX(t, zero), one);
@@ -143,22 +148,22 @@ PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, v3q N, v3q P, v3
                     PL_MUL(PL_MUL(t, t), PL_SUB(PL_SET1(3.0f), PL_MUL(PL_SET1(2.0f), t)));
                 f = v3q_sel1(PL_LT(sd, PL_SET1(l->cos_inner)), PL_MUL(f, s), f);
             }
-            spot = PL_AND(lit, f);
+            spot = PL_MASKZ(lit, f);
         }
     }
     const PL_V k = PL_MUL(att, spot);
     v3q sum = v3q_scale(v3q_set(l->ambient_term), k); /* a_m a_l att spot, + the model terms below */
     if (l->eval) {
-        const unsigned nlit = l->cone ? PL_COUNT(mask & PL_MOVEMASK(lit)) : npass;
+        const unsigned nlit = l->cone ? PL_COUNT(mask & PL_MBITS(lit)) : npass;
         c->light_evals[l->kind] += nlit;
         if (l->specular_on) c->specular_evals += nlit;
         const PL_V ndl = v3q_dot(N, L);
-        const PL_V front = PL_AND(lit, PL_GT(ndl, zero));
+        const PL_M front = PL_MAND(lit, PL_GT(ndl, zero));
         const v3q dif = v3q_scale(v3q_and(v3q_scale(v3q_set(l->diffuse_product), ndl), front), k);
         v3q spe = {zero, zero, zero};
         if (l->specular_on) {
             v3q h;
-            PL_V hok = front;
+            PL_M hok = front;
             if (l->kind == SR_LIGHT_DIRECTIONAL && !sh->local_viewer) {
                 h = v3q_set(l->half_inf);
             } else {
@@ -166,11 +171,10 @@ PL_FN v3q lanes_light(const sr__shader *sh, const sr__light *l, v3q N, v3q P, v3
                  * those lanes are masked below, h itself needs no select */
                 h = v3q_add(L, V);
                 const PL_V dh = v3q_dot(h, h);
-                hok = PL_AND(hok, PL_AND(PL_GT(dh, PL_SET1(1e-30f)),
-                                                 PL_LT(dh, PL_SET1(1e30f))));
+                hok = PL_MAND(hok, PL_MAND(PL_GT(dh, PL_SET1(1e-30f)), PL_LT(dh, PL_SET1(1e30f))));
                 h = v3q_scale(h, PL_DIV(one, PL_SQRT(dh)));
             }
-            const PL_V sp = lanes_pow_spec(v3q_dot(N, h), sh, mask & PL_MOVEMASK(hok));
+            const PL_V sp = lanes_pow_spec(v3q_dot(N, h), sh, mask & PL_MBITS(hok));
             spe = v3q_and(v3q_scale(v3q_set(l->specular_product), sp), hok);
         }
         sum = v3q_add(sum, v3q_add(dif, v3q_scale(spe, k)));

@@ -47,7 +47,7 @@ PL_FN PL_I lanes_snap(PL_V v, float scale)
 PL_FN PL_I lanes_outcode(PL_V x, PL_V y, PL_V z, PL_V w, float gx, float gy)
 {
     const PL_V zero = PL_ZERO(), g = PL_SET1(gx), h = PL_SET1(gy);
-#define OUT(dist, bit) PL_ANDNOTI(PL_F2I(PL_GE(dist, zero)), PL_SET1I(bit))
+#define OUT(dist, bit) PL_MASKZNI(PL_GE(dist, zero), PL_SET1I(bit))
     PL_I code = OUT(PL_SUB(w, PL_SET1(SR__W_EPSILON)), SR__CLIP_W);
     code = PL_ORI(code, OUT(PL_SUB(w, z), SR__CLIP_NEAR));
     code = PL_ORI(code, OUT(z, SR__CLIP_FAR));
@@ -89,20 +89,20 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
            PL_MUL(PL_SET1(M[12 + r]), w))
         const PL_V ew = ROW4(mv, 3, x, y, z, one);
         /* a projective model-view divides by w: vertex_one's business */
-        if (PL_MOVEMASK(PL_EQ(ew, one)) != PL_ALL) goto scalar;
+        if (PL_MBITS(PL_EQ(ew, one)) != PL_ALL) goto scalar;
         const v3q E = {ROW4(mv, 0, x, y, z, one), ROW4(mv, 1, x, y, z, one), ROW4(mv, 2, x, y, z, one)};
         const PL_V cx = ROW4(pj, 0, E.x, E.y, E.z, one), cy = ROW4(pj, 1, E.x, E.y, E.z, one);
         const PL_V cz = ROW4(pj, 2, E.x, E.y, E.z, one), cw = ROW4(pj, 3, E.x, E.y, E.z, one);
 #undef ROW4
         /* coord_ok on the seven coordinates (false for NaN) */
-        PL_V ok = PL_GE(limit, PL_AND(E.x, magnitude));
-        ok = PL_AND(ok, PL_GE(limit, PL_AND(E.y, magnitude)));
-        ok = PL_AND(ok, PL_GE(limit, PL_AND(E.z, magnitude)));
-        ok = PL_AND(ok, PL_GE(limit, PL_AND(cx, magnitude)));
-        ok = PL_AND(ok, PL_GE(limit, PL_AND(cy, magnitude)));
-        ok = PL_AND(ok, PL_GE(limit, PL_AND(cz, magnitude)));
-        ok = PL_AND(ok, PL_GE(limit, PL_AND(cw, magnitude)));
-        if (PL_MOVEMASK(ok) != PL_ALL) goto scalar;
+        PL_M ok = PL_GE(limit, PL_AND(E.x, magnitude));
+        ok = PL_MAND(ok, PL_GE(limit, PL_AND(E.y, magnitude)));
+        ok = PL_MAND(ok, PL_GE(limit, PL_AND(E.z, magnitude)));
+        ok = PL_MAND(ok, PL_GE(limit, PL_AND(cx, magnitude)));
+        ok = PL_MAND(ok, PL_GE(limit, PL_AND(cy, magnitude)));
+        ok = PL_MAND(ok, PL_GE(limit, PL_AND(cz, magnitude)));
+        ok = PL_MAND(ok, PL_GE(limit, PL_AND(cw, magnitude)));
+        if (PL_MBITS(ok) != PL_ALL) goto scalar;
         {
             v3q N = {zero, zero, zero};
             if (want_n) {
@@ -121,7 +121,7 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
             if (sh->local_viewer) {
                 const PL_V minus0 = PL_SET1(-0.0f);
                 const v3q toward = {PL_XOR(E.x, minus0), PL_XOR(E.y, minus0), PL_XOR(E.z, minus0)};
-                PL_V vok;
+                PL_M vok;
                 V = v3q_normalize(toward, view_inf, &vok);
             }
             col = v3q_set(sh->base);
