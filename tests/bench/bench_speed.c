@@ -449,14 +449,16 @@ static int scene_only(const char *shading, int threads, int frames)
                 MAX_SAMPLES);
         return 2;
     }
-    for (int t = 1; t <= MAX_THREADS; t++)
-        if (sr_context_create(&(sr_context_desc){.threads = t}, &g_ctx[t])) return 1;
+    for (int t = 1; t <= MAX_THREADS; t++) {
+        const sr_context_desc cd = rs_context_desc(t);
+        if (sr_context_create(&cd, &g_ctx[t])) return 1;
+    }
     sr_mesh *mesh = sphere(RS_STACKS, RS_SLICES);
     static run u;
     run_init(&u, shading, threads, RS_SIZE, mesh, sh, 1);
     measure(&u, 1, frames, 0.0, 1);
-    printf("%s, %d thread(s), %d frames: median %.3f ms, cpu %.3f ms\n", shading, threads, u.n, u.median,
-           u.cpu_median);
+    printf("%s, %d thread(s), %s, %d frames: median %.3f ms, cpu %.3f ms\n", shading, threads,
+           rs_simd_name(g_ctx[1]), u.n, u.median, u.cpu_median);
     run_free(&u);
     sr_mesh_destroy(mesh);
     for (int t = 1; t <= MAX_THREADS; t++) sr_context_destroy(g_ctx[t]);
@@ -481,13 +483,15 @@ int main(int argc, char **argv)
     }
     mkdir(o.out, 0777);
     for (int t = 1; t <= MAX_THREADS; t++) {
-        sr_result r = sr_context_create(&(sr_context_desc){.threads = t}, &g_ctx[t]);
+        const sr_context_desc cd = rs_context_desc(t);
+        sr_result r = sr_context_create(&cd, &g_ctx[t]);
         if (r) die("sr_context_create", r, NULL);
     }
     double t0 = rs_now_ms();
     sr_mesh *ref = sphere(RS_STACKS, RS_SLICES);
-    printf("bench_speed%s: reference sphere %d stacks x %d slices = %d triangles, %d vertices\n",
-           o.quick ? " --quick" : "", RS_STACKS, RS_SLICES, ref->triangle_count, ref->vertex_count);
+    printf("bench_speed%s: reference sphere %d stacks x %d slices = %d triangles, %d vertices; SIMD %s\n",
+           o.quick ? " --quick" : "", RS_STACKS, RS_SLICES, ref->triangle_count, ref->vertex_count,
+           rs_simd_name(g_ctx[1]));
     printf("  start: %s\n", rs_load_note());
 
     section_threads(&o, ref);

@@ -239,8 +239,11 @@ static int child(const char *name, const char *out, bool quick)
     printf("INFO,%s,%s | %s\n", name, renderer ? renderer : "?", version ? version : "?");
 
     sr_context *ctx[3] = {NULL, NULL, NULL};
-    for (int t = 1; t <= 2; t++)
-        if (sr_context_create(&(sr_context_desc){.threads = t}, &ctx[t])) return 1;
+    for (int t = 1; t <= 2; t++) {
+        const sr_context_desc cd = rs_context_desc(t);
+        if (sr_context_create(&cd, &ctx[t])) return 1;
+    }
+    printf("  softrast SIMD level: %s\n", rs_simd_name(ctx[1]));
     sr_mesh *mesh;
     if (sr_mesh_uv_sphere(ctx[1], 1.0f, RS_STACKS, RS_SLICES, &mesh)) return 1;
     g.mesh = mesh;
