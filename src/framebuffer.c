@@ -54,6 +54,41 @@ void sr_framebuffer_destroy(sr_framebuffer *fb)
  * sr_framebuffer_clear gives: sr_draw's `clear` calls it per tile, right
  * before the tile is drawn, so the lines it writes are still in cache when
  * the triangles read them. Full-width rectangles are one contiguous run. */
+#ifdef SR__SIMD
+/* n copies of a 4-byte word at dst, as wide stores as the context's SIMD
+ * level allows: a clear in cache is bound by the number of stores (16-byte
+ * stores alone take twice as long as an AVX-512 memset) */
+#ifdef SR__AVX2
+__attribute__((target("avx512f"))) static size_t fill_words_16(uint8_t *dst, size_t n, uint32_t word)
+{
+    const __m512i v = _mm512_set1_epi32((int)word);
+    size_t i = 0;
+    for (; i + 16 <= n; i += 16) _mm512_storeu_si512((void *)(dst + 4 * i), v);
+    return i;
+}
+__attribute__((target("avx2"))) static size_t fill_words_8(uint8_t *dst, size_t n, uint32_t word)
+{
+    const __m256i v = _mm256_set1_epi32((int)word);
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) _mm256_storeu_si256((__m256i *)(void *)(dst + 4 * i), v);
+    return i;
+}
+#endif
+static void fill_words(uint8_t *dst, size_t n, uint32_t word, sr_simd simd)
+{
+    size_t i = 0;
+#ifdef SR__AVX2
+    if (simd >= SR_SIMD_AVX512) i = fill_words_16(dst, n, word);
+    else if (simd >= SR_SIMD_AVX2) i = fill_words_8(dst, n, word);
+#else
+    (void)simd;
+#endif
+    const __m128i v = _mm_set1_epi32((int)word);
+    for (; i + 4 <= n; i += 4) _mm_storeu_si128((__m128i *)(void *)(dst + 4 * i), v);
+    for (; i < n; i++) memcpy(dst + 4 * i, &word, 4);
+}
+#endif
+
 void sr__framebuffer_clear_rect(sr_framebuffer *fb, sr_vec3 color, int x0, int y0, int x1, int y1)
 {
     float r = sr__sat(color.x), g = sr__sat(color.y), b = sr__sat(color.z);
@@ -73,15 +108,12 @@ void sr__framebuffer_clear_rect(sr_framebuffer *fb, sr_vec3 color, int x0, int y
         }
 #ifdef SR__SIMD
     if (x0 == 0 && run == width && !rowf) {
-        /* whole rows are one run: pure 16-byte stores, no reads (memcpy
-         * from the first row would read as much as it writes) */
+        /* whole rows are one run: pure stores, no reads (memcpy from the
+         * first row would read as much as it writes) */
         const size_t n = width * (size_t)(y1 - y0 + 1);
         uint32_t word;
         memcpy(&word, px, 4);
-        const __m128i v = _mm_set1_epi32((int)word);
-        size_t i = 0;
-        for (; i + 4 <= n; i += 4) _mm_storeu_si128((__m128i *)(void *)(row8 + 4 * i), v);
-        for (; i < n; i++) memcpy(row8 + 4 * i, px, 4);
+        fill_words(row8, n, word, fb->ctx->simd);
         memset(fb->depth + first, 0, n * sizeof(float)); /* 0.0f: the far plane */
         return;
     }
