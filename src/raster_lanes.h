@@ -1,9 +1,10 @@
 /* raster_lanes.h: the SIMD pixel loops, PL_W pixels at a time (raster.c
  * includes it between lanes_begin.h and lanes_end.h once per width: SSE2
- * with 4 lanes, AVX2 with 8 for the CPUs that have it): the coverage walk,
- * the constant and colour rows, and the Phong rows for the built-in GL
- * terms (their lighting is shade_lanes.h). Every lane computes the scalar
- * loop's expressions in the same order with the same IEEE single-precision
+ * with 4 lanes, AVX2 with 8 and AVX-512 with 16 for the CPUs that have
+ * them): the coverage walk, the constant and colour rows, and the Phong
+ * rows for the built-in GL terms (their pixels are phong_lanes.h, their
+ * lighting shade_lanes.h). Every lane computes the scalar loop's
+ * expressions in the same order with the same IEEE single-precision
  * operations (no FMA: the targets add none and -ffp-contract=off), so the
  * bytes are those of the scalar path: tests/test_raster.c and
  * tests/test_raster_phong.c compare them.

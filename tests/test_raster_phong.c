@@ -302,13 +302,13 @@ static void test_scenes_have_highlights(void **state)
 }
 
 
-/* The Gouraud vertex lanes (vertex_lanes.h): the vertices lit 8 or 4 at a
+/* The Gouraud vertex lanes (vertex_lanes.h): the vertices lit 16, 8 or 4 at a
  * time give the scalar vertex stage's bytes (SR_SIMD_NONE is the reference:
  * the image, the float colours, every counter) over the light sets, the
  * shininess kinds, both viewers, clamped and unclamped vertex colours, a
  * projective model matrix (the lanes hand such groups back to the scalar
  * code) and a mesh with unusable positions (NaN, 1e30) among usable ones.
- * Vertex counts (345 and 60) are not multiples of 8: the tails run too.
+ * Vertex counts (345 and 60) are not multiples of 16 or 8: the tails run too.
  * Flat shading takes the transform-only lanes (Phong's are checked by the
  * test above, against the general path). */
 static void render_gouraud(fixture *f, sr_context *ctx, const config *c, bool clamp, bool projective,
