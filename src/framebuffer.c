@@ -50,10 +50,6 @@ void sr_framebuffer_destroy(sr_framebuffer *fb)
     sr__free(ctx, fb);
 }
 
-/* Clears the rectangle [x0, x1] x [y0, y1] (inclusive, inside fb) to what
- * sr_framebuffer_clear gives: sr_draw's `clear` calls it per tile, right
- * before the tile is drawn, so the lines it writes are still in cache when
- * the triangles read them. Full-width rectangles are one contiguous run. */
 #ifdef SR__SIMD
 /* n copies of a 4-byte word at dst, as wide stores as the context's SIMD
  * level allows: a clear in cache is bound by the number of stores (16-byte
@@ -89,6 +85,10 @@ static void fill_words(uint8_t *dst, size_t n, uint32_t word, sr_simd simd)
 }
 #endif
 
+/* Clears the rectangle [x0, x1] x [y0, y1] (inclusive, inside fb) to what
+ * sr_framebuffer_clear gives: sr_draw's `clear` calls it per tile, right
+ * before the tile is drawn, so the lines it writes are still in cache when
+ * the triangles read them. Full-width rectangles are one contiguous run. */
 void sr__framebuffer_clear_rect(sr_framebuffer *fb, sr_vec3 color, int x0, int y0, int x1, int y1)
 {
     float r = sr__sat(color.x), g = sr__sat(color.y), b = sr__sat(color.z);

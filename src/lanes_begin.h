@@ -1,11 +1,12 @@
 /* lanes_begin.h: the vector operations of the lane templates for one width.
- * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, 16: AVX-512),
- * includes this, then its templates (shade_lanes.h is included here;
- * raster_lanes.h, the vertex stage's lanes in vertex.c), then lanes_end.h.
+ * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, 16: AVX-512, 32: two
+ * AVX-512 halves), includes this, then its templates (shade_lanes.h is
+ * included here; raster_lanes.h, which includes phong_lanes.h; phong_lanes.h
+ * alone at 32; vertex_lanes.h in vertex.c), then lanes_end.h.
  * Every arithmetic operation is one intrinsic with IEEE single-precision
  * semantics (no FMA, no approximations), so each width computes the scalar
  * code's exact bits. Masks have their own type, PL_M (the compares' result;
- * a vector at 4 and 8 lanes, a k-register at 16): PL_MAND/PL_MOR combine
+ * a vector at 4 and 8 lanes, a k-register at 16, two at 32): PL_MAND/PL_MOR combine
  * them, PL_MASKZ(m, v) keeps v where m (+0 elsewhere), PL_MASKZN where not
  * m, PL_SEL(m, a, b) selects, PL_MBITS gives lane i's flag as bit i. */
 #include "simd.h"
@@ -128,10 +129,9 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_MFROMBITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #define PL_MULLOI _mm256_mullo_epi32
 #elif SR__LANES_W == 16
-/* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ). The templates' masks
- * are vectors (all-ones or all-zero lanes), as at the other widths: the
- * compares go through a k-mask and back (vpmovm2d), the selects and
- * movemask read the lanes' sign bits as blendvps and movmskps do. */
+/* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ); masks (PL_M) are
+ * k-registers: the compares give them, the selects and zero-masking moves
+ * take them. PL_MOVEMASK still reads a float vector's sign bits. */
 #define PL(name) name##_16
 #define PL_TARGETS "avx2,avx512f,avx512vl,avx512dq,bmi2,popcnt"
 #define PL_TARGET __attribute__((target(PL_TARGETS)))

@@ -32,7 +32,8 @@ enum {
     RF_SIMD = 32,       /* the 4-wide span loop (specialised variants) */
     RF_GL = 64,         /* Phong with the built-in GL terms only (no model,
                            no tangent frame, no uv): lighting inlined */
-    RF_AVX2 = 128,      /* with RF_GL | RF_SIMD: the 8-lane AVX2 rows */
+    RF_AVX2 = 128,      /* with RF_GL | RF_SIMD: the wider rows (8 lanes with
+                           AVX2, 16 with AVX-512), by the SIMD level */
     RF_LESS = 256       /* the SIMD colour rows for depth LESS with depth
                            writes (the usual state), fixed at compile time */
 };

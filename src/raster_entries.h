@@ -1,4 +1,4 @@
-/* raster_entries.h: the entry points of one 8-lane instance of
+/* raster_entries.h: the entry points of one 8- or 16-lane instance of
  * raster_lanes.h, with the flags fixed, and their table (raster.c includes
  * it after raster_lanes.h, before lanes_end.h). */
 #define COLOR_ENTRY(name, flags)                                                                                  \

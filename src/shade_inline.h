@@ -72,7 +72,7 @@ SR__INLINE bool sr__light_sample(const sr__light *l, sr_vec3 P, sr_light_sample 
          * points BEHIND the light (max(cos, 0) = 0 >= 0) and light them with
          * 0^0 = 1 at exponent 0; this way 90 degrees is exactly the closed
          * half-space in front of the light. The clamp then keeps powf's base
-         * non-negative. (The lane copy in raster_lanes.h does the same.) */
+         * non-negative. (The lane copy in shade_lanes.h does the same.) */
         float sd = -sr_vec3_dot(s->L, l->spot_dir);
         if (!(sd >= l->cos_cutoff)) {
             s->spot = 0.0f;

@@ -79,9 +79,9 @@ PL_FN PL_V lanes_pow_spec(PL_V base, const sr__shader *sh, unsigned lanes)
          * by the last square, exactly. Once a square flushes, every later
          * one is 0, so the result is 0 if any square is below 1e-30 and
          * the unflushed last square otherwise: the squarings form the
-         * dependent chain, the compares run beside it. The final flush of
-         * r below is then the first compare (the power 1 has no square; a
-         * base below 1e-30 flushes its first square anyway). */
+         * dependent chain, the compares run beside it. The scalar final
+         * flush of r is the first compare here (the power 1 has no square;
+         * a base below 1e-30 flushes its first square anyway). */
         r = base;
         PL_M under = PL_LT(r, tiny);
 #define SQUARE(r) (r) = PL_MUL(r, r), under = PL_MOR(under, PL_LT(r, tiny))

@@ -63,7 +63,7 @@ static int lights_for(int set, sr_light *out)
         out[0] = l;
         return 1;
     default: {
-        /* six: more than the lane code broadcasts once per triangle */
+        /* six lights of every kind, specular on and off */
         out[0] = point;
         out[1] = point;
         out[1].kind = SR_LIGHT_DIRECTIONAL, out[1].direction = sr_v3(0.6f, -0.2f, -1);
@@ -468,7 +468,9 @@ static void test_pow_spec_lanes(void **state)
             }
     }
     print_message("%d lane widths compared\n", widths);
-    assert_true(widths >= 1);
+    /* every width the CPU has was compared: 4 (SSE2), 8 (AVX2), 16 and 32 (AVX-512) */
+    const sr_simd have = sr_context_simd(f->ctx);
+    assert_int_equal(widths, have >= SR_SIMD_AVX512 ? 4 : have >= SR_SIMD_AVX2 ? 2 : have >= SR_SIMD_SSE2 ? 1 : 0);
     assert_int_equal(bad, 0);
 }
 
