@@ -188,6 +188,7 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_STOREUI(p, v) _mm512_storeu_si512((void *)(p), v)
 #define PL_IOTA _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_MULLOI _mm512_mullo_epi32
+#define PL_LOADUI_2 p2_loadui /* 32 int32 at p, for the two-chain batch */
 #elif SR__LANES_W == 32
 /* 32 lanes as two 16-lane halves, each operation done on both: two
  * independent dependency chains interleaved instruction by instruction,

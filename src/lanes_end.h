@@ -57,6 +57,7 @@
 #undef PL_STOREUI
 #undef PL_IOTA
 #undef PL_MULLOI
+#undef PL_LOADUI_2
 #undef PL_BIT_LANES
 
 #undef v3q

@@ -98,7 +98,7 @@ PL_FN void put16(uint8_t *dst, __m512i at, __m512i px)
  * (measured: no slower); unused at 16 lanes, whose rows call the 32. */
 SR__NOINLINE PL_TARGET __attribute__((unused)) static void
 phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes, sr__counters *c,
-            const unsigned F)
+            const unsigned F, uint32_t *rgba_out)
 {
     const sr__shader *sh = rs->shader;
     sr_framebuffer *fb = rs->fb;
@@ -144,6 +144,10 @@ phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I y
     const PL_I px = PL_ORI(PL_ORI(lanes_unorm8(sat[0]), PL_SLLI(lanes_unorm8(sat[1]), 8)),
                                     PL_ORI(PL_SLLI(lanes_unorm8(sat[2]), 16), PL_SET1I((int)0xff000000u)));
     const size_t width = (size_t)fb->width;
+    if (rgba_out) { /* the caller writes the pixels (no float target) */
+        PL_STOREUI(rgba_out, px);
+        return;
+    }
 #if PL_W >= 16
     if (lanes == PL_ALL && !fb->color) {
         /* pixel indices in int32 lanes (y * width + x < 2^30:

@@ -247,22 +247,71 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
 
 /* The Phong queue: pixels that passed the depth test, shaded PL_W at a
  * time whatever row they come from, so the lanes stay full on the short
- * rows of small triangles. With 16 lanes it lives in two registers (an
- * append is a compress and two permutes: no store the batch's load would
- * have to wait for); narrower, in memory, at most (PL_W - 1) + PL_W
- * entries. */
+ * rows of small triangles.
+ *
+ * With 16 lanes the queue holds up to PQ_PIXELS pixels and the groups they
+ * came from: the walk only appends (a compress and two stores, nothing it
+ * must wait for), then a drain shades them 32 at a time into `rgba`
+ * (phong_batch_32: two chains interleaved, see lanes_begin.h) and writes
+ * each group back with one expand and one masked store. Narrower, the
+ * queue holds at most (PL_W - 1) + PL_W entries and each full batch is
+ * shaded and stored at once. */
 #if PL_W == 16
+#define PQ_PIXELS 512
+#define PQ_GROUPS 128
 typedef struct phong_queue {
-    PL_I x, y;
-    int n;
-    bool pending; /* a full batch waits in px, py for its pair */
-    PL_I px, py;
+    int n, ng;
+    int32_t x[PQ_PIXELS + 32], y[PQ_PIXELS + 32]; /* + the last batch's tail lanes */
+    uint32_t rgba[PQ_PIXELS + 32];
+    uint8_t *dst[PQ_GROUPS]; /* the group's first pixel */
+    uint16_t mask[PQ_GROUPS];
 } phong_queue;
+
+/* Shades everything queued and writes it; the queue is then empty. */
+PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
+                       const unsigned F)
+{
+    if (q->n == 0) return;
+    sr_framebuffer *fb = rs->fb;
+    /* the last batch's lanes past n: defined values, never written */
+    PL_STOREUI(q->x + q->n, PL_SET1I(0)), PL_STOREUI(q->x + q->n + 16, PL_SET1I(0));
+    PL_STOREUI(q->y + q->n, PL_SET1I(0)), PL_STOREUI(q->y + q->n + 16, PL_SET1I(0));
+    /* the float target takes the batch's own per-lane stores */
+    uint32_t *out = fb->color ? NULL : q->rgba;
+    int i = 0;
+    for (; i + 32 <= q->n; i += 32)
+        phong_batch_32(rs, pt, PL_LOADUI_2(q->x + i), PL_LOADUI_2(q->y + i), ~0u, c, F, out ? out + i : NULL);
+    if (i < q->n)
+        phong_batch_32(rs, pt, PL_LOADUI_2(q->x + i), PL_LOADUI_2(q->y + i), (1u << (q->n - i)) - 1u, c, F,
+                       out ? out + i : NULL);
+    if (out) {
+        int at = 0;
+        for (int g = 0; g < q->ng; g++) {
+            const __mmask16 m = (__mmask16)q->mask[g];
+            const PL_I v = PL_LOADUI(q->rgba + at);
+            _mm512_mask_storeu_epi32((void *)q->dst[g], m, _mm512_maskz_expand_epi32(m, v));
+            at += (int)PL_COUNT(q->mask[g]);
+        }
+    }
+    q->n = q->ng = 0;
+}
+
+/* Queues lanes `mask` of row y (x + i in lane i). */
+PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, int x, int y,
+                      unsigned mask, sr__counters *c, const unsigned F)
+{
+    const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
+    PL_STOREUI(q->x + q->n, _mm512_maskz_compress_epi32((__mmask16)mask, xv));
+    PL_STOREUI(q->y + q->n, PL_SET1I(y));
+    q->n += (int)PL_COUNT(mask);
+    q->dst[q->ng] = rs->fb->rgba8 + ((size_t)y * (size_t)rs->fb->width + (size_t)x) * 4;
+    q->mask[q->ng++] = (uint16_t)mask;
+    if (q->n > PQ_PIXELS - 16 || q->ng == PQ_GROUPS) phong_drain(rs, pt, q, c, F);
+}
 #else
 typedef struct phong_queue {
     int x[2 * PL_W], y[2 * PL_W], n;
 } phong_queue;
-#endif
 
 /* Appends lanes `mask` of row y (x + i in lane i) and returns true when
  * the queue holds a full batch, which it then leaves in *bx, *by. */
@@ -270,26 +319,6 @@ PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, P
 {
     const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
     const int k = (int)PL_COUNT(mask);
-#if PL_W == 16
-    /* the new lanes packed to the front, then moved to slots n.. of the
-     * queue; what does not fit starts the next queue */
-    const PL_I packed = _mm512_maskz_compress_epi32((__mmask16)mask, xv);
-    const PL_I shift = PL_SUBI(PL_IOTA, PL_SET1I(q->n)); /* lane p takes packed[p - n] (mod 16) */
-    const __mmask16 at_n = (__mmask16)(0xffffu << q->n);
-    const PL_I yv = PL_SET1I(y);
-    const PL_I qx = _mm512_mask_permutexvar_epi32(q->x, at_n, shift, packed);
-    const PL_I qy = _mm512_mask_mov_epi32(q->y, at_n, yv);
-    q->n += k;
-    if (q->n < PL_W) {
-        q->x = qx, q->y = qy;
-        return false;
-    }
-    *bx = qx, *by = qy;
-    q->n -= PL_W;
-    q->x = _mm512_permutexvar_epi32(shift, packed); /* lanes p < n: packed[p + 16 - n_old] */
-    q->y = yv;
-    return true;
-#else
     /* every slot this group can fill gets y in one store, x lane by lane
      * (or in one store) */
     PL_STOREUI(q->y + q->n, PL_SET1I(y));
@@ -319,43 +348,23 @@ PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, P
     PL_STOREUI(q->x, PL_LOADUI(q->x + PL_W));
     PL_STOREUI(q->y, PL_LOADUI(q->y + PL_W));
     return true;
-#endif
 }
 
-/* The 16-lane rows shade two batches at once (phong_batch_32: two chains
- * interleaved, see lanes_begin.h), the other widths one. */
-/* Queues lanes `mask` of row y (x + i in lane i), shading what is full. */
+/* Queues lanes `mask` of row y (x + i in lane i), shading a full batch. */
 PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, int x, int y,
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     PL_I bx, by;
-    if (!phong_append(q, x, y, mask, &bx, &by)) return;
-#if PL_W == 16
-    if (!q->pending) {
-        q->px = bx, q->py = by, q->pending = true;
-        return;
-    }
-    q->pending = false;
-    phong_batch_32(rs, pt, (sr__i2){q->px, bx}, (sr__i2){q->py, by}, ~0u, c, F);
-#else
-    phong_batch(rs, pt, bx, by, PL_ALL, c, F);
-#endif
+    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, pt, bx, by, PL_ALL, c, F, NULL);
 }
 
 /* What the queue holds at the triangle's end. */
 PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
                        const unsigned F)
 {
-    const unsigned tail = (1u << q->n) - 1u;
-#if PL_W == 16
-    if (q->pending)
-        phong_batch_32(rs, pt, (sr__i2){q->px, q->x}, (sr__i2){q->py, q->y}, 0xffffu | tail << 16, c, F);
-    else if (q->n > 0)
-        phong_batch_32(rs, pt, (sr__i2){q->x, q->x}, (sr__i2){q->y, q->y}, tail, c, F);
-#else
-    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), tail, c, F);
-#endif
+    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), (1u << q->n) - 1u, c, F, NULL);
 }
+#endif
 
 /* One group of row y at x (x + 1/2 + i in cx; depth points at pixel x,
  * n lanes exist): the depth test of the lanes of bit mask `inside`, the
@@ -408,7 +417,11 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     const PL_V ox = PL_SET1(tri->ox), zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     const size_t width = (size_t)fb->width;
     phong_queue q;
+#if PL_W == 16
+    q.n = q.ng = 0; /* 9 KiB: only the counts need a value */
+#else
     memset(&q, 0, sizeof q);
+#endif
     uint64_t passed = 0, tested = 0;
     cover cv;
     if (cover_init(&cv, tri, x0, y0, x1, y1, fb->width)) {
