@@ -187,7 +187,6 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_LOADUI(p) _mm512_loadu_si512((const void *)(p))
 #define PL_STOREUI(p, v) _mm512_storeu_si512((void *)(p), v)
 #define PL_IOTA _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
-#define PL_MULLOI _mm512_mullo_epi32
 #define PL_LOADUI_2 p2_loadui /* 32 int32 at p, for the two-chain batch */
 #elif SR__LANES_W == 32
 /* 32 lanes as two 16-lane halves, each operation done on both: two
@@ -225,7 +224,6 @@ P2_BIN(p2_andi, sr__i2, _mm512_and_si512)
 P2_BIN(p2_addi, sr__i2, _mm512_add_epi32)
 P2_BIN(p2_subi, sr__i2, _mm512_sub_epi32)
 P2_BIN(p2_andnoti, sr__i2, _mm512_andnot_si512)
-P2_BIN(p2_mulloi, sr__i2, _mm512_mullo_epi32)
 #undef P2_BIN
 typedef struct sr__m2 {
     __mmask16 a, b;
@@ -347,7 +345,6 @@ P2_FN sr__i2 p2_iota(void)
 #define PL_LOADUI p2_loadui
 #define PL_STOREUI p2_storeui
 #define PL_IOTA p2_iota()
-#define PL_MULLOI p2_mulloi
 #else
 #error "SR__LANES_W must be 4, 8, 16 or 32"
 #endif

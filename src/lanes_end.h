@@ -76,5 +76,4 @@
 /* phong_lanes.h */
 #undef lanes_unorm8
 #undef phong_batch
-#undef put16
 #undef pow_spec_run

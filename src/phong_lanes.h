@@ -7,7 +7,6 @@
  * the bytes and the float colours). lanes_end.h undoes its names. */
 #define lanes_unorm8 PL(lanes_unorm8)
 #define phong_batch PL(phong_batch)
-#define put16 PL(put16)
 #define pow_spec_run PL(pow_spec_run)
 
 /* sr__unorm8 of PL_W values already in [0, 1] (rows_simd's steps). */
@@ -63,39 +62,14 @@ static void sr__phong_tri_init(sr__phong_tri *pt, const sr__raster_state *rs, co
 }
 #endif
 
-#if PL_W >= 16
-/* 16 pixels px[i] stored at the pixel indices at[i], one by one: as a
- * loop, GCC makes it one vpscatterdd, which is slower here */
-PL_FN void put16(uint8_t *dst, __m512i at, __m512i px)
-{
-#define PUT(a, p, i)                                                                                               \
-    do {                                                                                                           \
-        const uint32_t v_ = (uint32_t)_mm_extract_epi32(p, i);                                                     \
-        memcpy(dst + (size_t)(uint32_t)_mm_extract_epi32(a, i) * 4, &v_, 4);                                       \
-    } while (0)
-#define QUAD(j)                                                                                                    \
-    do {                                                                                                           \
-        const __m128i a_ = _mm512_extracti32x4_epi32(at, j), p_ = _mm512_extracti32x4_epi32(px, j);                \
-        PUT(a_, p_, 0);                                                                                            \
-        PUT(a_, p_, 1);                                                                                            \
-        PUT(a_, p_, 2);                                                                                            \
-        PUT(a_, p_, 3);                                                                                            \
-    } while (0)
-    QUAD(0);
-    QUAD(1);
-    QUAD(2);
-    QUAD(3);
-#undef QUAD
-#undef PUT
-}
-#endif
-
-/* Shades the queued pixels (x, y of lane i) for the lanes of `lanes` and
- * writes them: the varyings of raster_impl, shade_pixel's normal, the
- * lights, the output of sr__write_pixel. Every value is a function of the
- * pixel alone, so gathering pixels of different rows into one batch
- * changes no bit. Not inlined: the walks that call it keep their registers
- * (measured: no slower); unused at 16 lanes, whose rows call the 32. */
+/* Shades the queued pixels (x, y of lane i) for the lanes of `lanes`: the
+ * varyings of raster_impl, shade_pixel's normal, the lights, the output of
+ * sr__write_pixel, into rgba_out (PL_W values; the caller writes them back)
+ * or, when rgba_out is NULL, straight into the framebuffer (and its float
+ * target). Every value is a function of the pixel alone, so gathering
+ * pixels of different rows into one batch changes no bit. Not inlined: the
+ * walks that call it keep their registers (measured: no slower); unused at
+ * 16 lanes, whose rows call the 32. */
 SR__NOINLINE PL_TARGET __attribute__((unused)) static void
 phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes, sr__counters *c,
             const unsigned F, uint32_t *rgba_out)
@@ -148,23 +122,11 @@ phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I y
         PL_STOREUI(rgba_out, px);
         return;
     }
-#if PL_W >= 16
+#if PL_W == 8
     if (lanes == PL_ALL && !fb->color) {
-        /* pixel indices in int32 lanes (y * width + x < 2^30:
-         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
-        const PL_I at = PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi);
-#if PL_W == 16
-        put16(fb->rgba8, at, px);
-#else
-        put16(fb->rgba8, at.a, px.a);
-        put16(fb->rgba8, at.b, px.b);
-#endif
-        return;
-    }
-#elif defined PL_MULLOI
-    if (lanes == PL_ALL && !fb->color) {
-        /* pixel indices in int32 lanes (y * width + x < 2^30:
-         * SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side), then plain stores */
+        /* the 8-lane rows' full batches: pixel indices in int32 lanes
+         * (y * width + x < 2^30: SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side),
+         * then plain stores */
         int32_t at32[PL_W];
         PL_STOREUI(at32, PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi));
         uint32_t out[PL_W], *dst = (uint32_t *)(void *)fb->rgba8;

@@ -285,6 +285,8 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
         phong_batch_32(rs, pt, PL_LOADUI_2(q->x + i), PL_LOADUI_2(q->y + i), (1u << (q->n - i)) - 1u, c, F,
                        out ? out + i : NULL);
     if (out) {
+        /* the last group's 16-lane read may pass the last batch's end */
+        PL_STOREUI(q->rgba + q->n, PL_SET1I(0));
         int at = 0;
         for (int g = 0; g < q->ng; g++) {
             const __mmask16 m = (__mmask16)q->mask[g];
@@ -368,7 +370,8 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
 
 /* One group of row y at x (x + 1/2 + i in cx; depth points at pixel x,
  * n lanes exist): the depth test of the lanes of bit mask `inside`, the
- * depth write, the passing lanes queued (and shaded when a batch is full).
+ * depth write, the passing lanes queued (phong_push says when they are
+ * shaded).
  * Returns the lanes that passed. Masks as bits: at 16 lanes the compares
  * give k-registers, and a vector mask would go there and back. */
 PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, float *depth, int n,
@@ -418,7 +421,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     const size_t width = (size_t)fb->width;
     phong_queue q;
 #if PL_W == 16
-    q.n = q.ng = 0; /* 9 KiB: only the counts need a value */
+    q.n = q.ng = 0; /* ~7.6 KiB: only the counts need a value */
 #else
     memset(&q, 0, sizeof q);
 #endif
