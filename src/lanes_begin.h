@@ -128,6 +128,159 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_BIT_LANES _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)
 #define PL_MFROMBITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #define PL_MULLOI _mm256_mullo_epi32
+#elif SR__LANES_W == 16 && defined SR__LANES_PAIR8
+/* 16 lanes as two 8-lane AVX2 halves, each operation done on both: the
+ * AVX2 counterpart of the 32-lane pair below (two dependency chains
+ * interleaved, for the Phong pixels' lighting). Masks are vectors, as at
+ * 8 lanes. Lane i < 8 is half a's lane i, lane 8 + i half b's. */
+#define PL(name) name##_8x2
+#define PL_TARGETS "avx2,bmi2,popcnt"
+#define PL_TARGET __attribute__((target(PL_TARGETS)))
+#define PL_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
+#ifndef SOFTRAST_LANES_PAIR8
+#define SOFTRAST_LANES_PAIR8
+typedef struct sr__y2 {
+    __m256 a, b;
+} sr__y2;
+typedef struct sr__yi2 {
+    __m256i a, b;
+} sr__yi2;
+#define Y2_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
+#define Y2_BIN(name, T, op)                                                                                        \
+    Y2_FN T name(T x, T y) { return (T){op(x.a, y.a), op(x.b, y.b)}; }
+Y2_BIN(y2_add, sr__y2, _mm256_add_ps)
+Y2_BIN(y2_sub, sr__y2, _mm256_sub_ps)
+Y2_BIN(y2_mul, sr__y2, _mm256_mul_ps)
+Y2_BIN(y2_div, sr__y2, _mm256_div_ps)
+Y2_BIN(y2_min, sr__y2, _mm256_min_ps)
+Y2_BIN(y2_max, sr__y2, _mm256_max_ps)
+Y2_BIN(y2_and, sr__y2, _mm256_and_ps)
+Y2_BIN(y2_andnot, sr__y2, _mm256_andnot_ps)
+Y2_BIN(y2_or, sr__y2, _mm256_or_ps)
+Y2_BIN(y2_xor, sr__y2, _mm256_xor_ps)
+Y2_BIN(y2_ori, sr__yi2, _mm256_or_si256)
+Y2_BIN(y2_andi, sr__yi2, _mm256_and_si256)
+Y2_BIN(y2_addi, sr__yi2, _mm256_add_epi32)
+Y2_BIN(y2_subi, sr__yi2, _mm256_sub_epi32)
+Y2_BIN(y2_andnoti, sr__yi2, _mm256_andnot_si256)
+#undef Y2_BIN
+#define Y2_CMP(name, pred)                                                                                         \
+    Y2_FN sr__y2 name(sr__y2 x, sr__y2 y) { return (sr__y2){_mm256_cmp_ps(x.a, y.a, pred), _mm256_cmp_ps(x.b, y.b, pred)}; }
+Y2_CMP(y2_gt, _CMP_GT_OQ)
+Y2_CMP(y2_lt, _CMP_LT_OQ)
+Y2_CMP(y2_ge, _CMP_GE_OQ)
+Y2_CMP(y2_eq, _CMP_EQ_OQ)
+#undef Y2_CMP
+Y2_FN sr__y2 y2_mgti(sr__yi2 x, sr__yi2 y)
+{
+    return (sr__y2){_mm256_castsi256_ps(_mm256_cmpgt_epi32(x.a, y.a)),
+                    _mm256_castsi256_ps(_mm256_cmpgt_epi32(x.b, y.b))};
+}
+Y2_FN sr__y2 y2_mtrue(void)
+{
+    const __m256 t = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+    return (sr__y2){t, t};
+}
+Y2_FN unsigned y2_movemask(sr__y2 m)
+{
+    return (unsigned)_mm256_movemask_ps(m.a) | (unsigned)_mm256_movemask_ps(m.b) << 8;
+}
+Y2_FN sr__y2 y2_mfrombits(unsigned m)
+{
+    const __m256i lanes = _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1);
+    const __m256i a = _mm256_set1_epi32((int)(m & 0xffu)), b = _mm256_set1_epi32((int)(m >> 8 & 0xffu));
+    return (sr__y2){_mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(a, lanes), lanes)),
+                    _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(b, lanes), lanes))};
+}
+Y2_FN sr__yi2 y2_maskzi(sr__y2 m, sr__yi2 v)
+{
+    return (sr__yi2){_mm256_and_si256(_mm256_castps_si256(m.a), v.a), _mm256_and_si256(_mm256_castps_si256(m.b), v.b)};
+}
+Y2_FN sr__yi2 y2_maskzni(sr__y2 m, sr__yi2 v)
+{
+    return (sr__yi2){_mm256_andnot_si256(_mm256_castps_si256(m.a), v.a),
+                     _mm256_andnot_si256(_mm256_castps_si256(m.b), v.b)};
+}
+Y2_FN sr__y2 y2_sel(sr__y2 m, sr__y2 x, sr__y2 y)
+{
+    return (sr__y2){_mm256_blendv_ps(y.a, x.a, m.a), _mm256_blendv_ps(y.b, x.b, m.b)};
+}
+Y2_FN sr__y2 y2_sqrt(sr__y2 x) { return (sr__y2){_mm256_sqrt_ps(x.a), _mm256_sqrt_ps(x.b)}; }
+Y2_FN sr__y2 y2_set1(float f) { return (sr__y2){_mm256_set1_ps(f), _mm256_set1_ps(f)}; }
+Y2_FN sr__yi2 y2_set1i(int v) { return (sr__yi2){_mm256_set1_epi32(v), _mm256_set1_epi32(v)}; }
+Y2_FN sr__y2 y2_zero(void) { return (sr__y2){_mm256_setzero_ps(), _mm256_setzero_ps()}; }
+Y2_FN sr__y2 y2_loadu(const float *p) { return (sr__y2){_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8)}; }
+Y2_FN void y2_storeu(float *p, sr__y2 v) { _mm256_storeu_ps(p, v.a), _mm256_storeu_ps(p + 8, v.b); }
+Y2_FN sr__yi2 y2_loadui(const void *p)
+{
+    return (sr__yi2){_mm256_loadu_si256((const __m256i *)p), _mm256_loadu_si256((const __m256i *)((const char *)p + 32))};
+}
+Y2_FN void y2_storeui(void *p, sr__yi2 v)
+{
+    _mm256_storeu_si256((__m256i *)p, v.a), _mm256_storeu_si256((__m256i *)((char *)p + 32), v.b);
+}
+Y2_FN sr__y2 y2_itof(sr__yi2 x) { return (sr__y2){_mm256_cvtepi32_ps(x.a), _mm256_cvtepi32_ps(x.b)}; }
+Y2_FN sr__yi2 y2_ftoi(sr__y2 x) { return (sr__yi2){_mm256_cvttps_epi32(x.a), _mm256_cvttps_epi32(x.b)}; }
+Y2_FN sr__yi2 y2_slli(sr__yi2 x, int n) { return (sr__yi2){_mm256_slli_epi32(x.a, n), _mm256_slli_epi32(x.b, n)}; }
+Y2_FN sr__yi2 y2_f2i(sr__y2 x) { return (sr__yi2){_mm256_castps_si256(x.a), _mm256_castps_si256(x.b)}; }
+Y2_FN sr__y2 y2_i2f(sr__yi2 x) { return (sr__y2){_mm256_castsi256_ps(x.a), _mm256_castsi256_ps(x.b)}; }
+Y2_FN sr__yi2 y2_iota(void)
+{
+    const __m256i lo = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
+    return (sr__yi2){lo, _mm256_add_epi32(lo, _mm256_set1_epi32(8))};
+}
+#undef Y2_FN
+#endif
+#define PL_W 16
+#define PL_V sr__y2
+#define PL_I sr__yi2
+#define PL_ADD y2_add
+#define PL_SUB y2_sub
+#define PL_MUL y2_mul
+#define PL_DIV y2_div
+#define PL_SQRT y2_sqrt
+#define PL_MIN y2_min
+#define PL_MAX y2_max
+#define PL_AND y2_and
+#define PL_ANDNOT y2_andnot
+#define PL_OR y2_or
+#define PL_XOR y2_xor
+#define PL_GT y2_gt
+#define PL_LT y2_lt
+#define PL_GE y2_ge
+#define PL_EQ y2_eq
+#define PL_SET1 y2_set1
+#define PL_ZERO y2_zero
+#define PL_MOVEMASK y2_movemask
+#define PL_COUNT(m) ((unsigned)__builtin_popcount((unsigned)(m)))
+#define PL_LOADU y2_loadu
+#define PL_STOREU y2_storeu
+#define PL_ITOF y2_itof
+#define PL_FTOI y2_ftoi
+#define PL_SET1I y2_set1i
+#define PL_SLLI y2_slli
+#define PL_ORI y2_ori
+#define PL_ANDI y2_andi
+#define PL_F2I y2_f2i
+#define PL_I2F y2_i2f
+#define PL_ADDI y2_addi
+#define PL_M sr__y2
+#define PL_MGTI y2_mgti
+#define PL_MAND y2_and
+#define PL_MOR y2_or
+#define PL_MTRUE y2_mtrue
+#define PL_MBITS y2_movemask
+#define PL_MFROMBITS y2_mfrombits
+#define PL_MASKZ y2_and
+#define PL_MASKZN y2_andnot
+#define PL_MASKZI y2_maskzi
+#define PL_MASKZNI y2_maskzni
+#define PL_SEL y2_sel
+#define PL_SUBI y2_subi
+#define PL_ANDNOTI y2_andnoti
+#define PL_LOADUI y2_loadui
+#define PL_STOREUI y2_storeui
+#define PL_IOTA y2_iota()
 #elif SR__LANES_W == 16
 /* 16 lanes in the AVX-512 registers (AVX-512F/VL/DQ); masks (PL_M) are
  * k-registers: the compares give them, the selects and zero-masking moves

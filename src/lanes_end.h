@@ -2,6 +2,7 @@
  * next width can be included. */
 #undef PL
 #undef SR__LANES_W
+#undef SR__LANES_PAIR8
 #undef PL_ALL
 #undef PL_W
 #undef PL_FN

@@ -182,9 +182,10 @@ int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float 
  * chosen so |x_pixels| stays below 2^19 (the fixed-point range of setup.c). */
 float sr__guard_band(int size);
 /* sr__pow_spec(base[i], shininess, its integer power) for i < n, through
- * the lane code of `width` (1: the scalar function; 4, 8, 16, 32: the
- * lanes, if ctx->simd allows them; false if not). For the tests: every
- * width must give the scalar bits on every input. */
+ * the lane code of `width` at ctx->simd's level (1: the scalar function; 4:
+ * SSE2; 8: AVX2; 16: AVX-512, or two 8-lane halves at the AVX2 level; 32:
+ * two 16-lane halves, AVX-512; false where the level has no such code).
+ * For the tests: every lane code must give the scalar bits on every input. */
 bool sr__pow_spec_lanes(const sr_context *ctx, int width, const float *base, float *out, int n, float shininess);
 
 /* setup.c: a window coordinate in fixed point with `bits` fractional bits

@@ -182,6 +182,12 @@ typedef struct lane_kernels {
     phong_kernel phong[2][2]; /* [depth LESS with writes][affine, perspective] */
 } lane_kernels;
 
+/* the 8-lane Phong rows shade 16 pixels at a time: two 8-lane chains */
+#define SR__LANES_W 16
+#define SR__LANES_PAIR8 1
+#include "lanes_begin.h"
+#include "phong_lanes.h"
+#include "lanes_end.h"
 #define SR__LANES_W 8
 #include "lanes_begin.h"
 #include "raster_lanes.h"
@@ -213,9 +219,10 @@ bool sr__pow_spec_lanes(const sr_context *ctx, int width, const float *base, flo
         if (ctx->simd < SR_SIMD_AVX512) return false;
         pow_spec_run_32(&sh, base, out, n);
         return true;
-    case 16:
-        if (ctx->simd < SR_SIMD_AVX512) return false;
-        pow_spec_run_16(&sh, base, out, n);
+    case 16: /* 16 lanes at AVX-512, two 8-lane halves at AVX2 */
+        if (ctx->simd >= SR_SIMD_AVX512) pow_spec_run_16(&sh, base, out, n);
+        else if (ctx->simd >= SR_SIMD_AVX2) pow_spec_run_8x2(&sh, base, out, n);
+        else return false;
         return true;
     case 8:
         if (ctx->simd < SR_SIMD_AVX2) return false;

@@ -313,6 +313,10 @@ PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong
 #else
 typedef struct phong_queue {
     int x[2 * PL_W], y[2 * PL_W], n;
+#if PL_W == 8
+    bool pending; /* a full batch waits in px, py for its pair */
+    PL_I px, py;
+#endif
 } phong_queue;
 
 /* Appends lanes `mask` of row y (x + i in lane i) and returns true when
@@ -357,14 +361,33 @@ PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     PL_I bx, by;
-    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, pt, bx, by, PL_ALL, c, F, NULL);
+    if (!phong_append(q, x, y, mask, &bx, &by)) return;
+#if PL_W == 8
+    /* two full batches are shaded together: two chains interleaved */
+    if (!q->pending) {
+        q->px = bx, q->py = by, q->pending = true;
+        return;
+    }
+    q->pending = false;
+    phong_batch_8x2(rs, pt, (sr__yi2){q->px, bx}, (sr__yi2){q->py, by}, 0xffffu, c, F, NULL);
+#else
+    phong_batch(rs, pt, bx, by, PL_ALL, c, F, NULL);
+#endif
 }
 
 /* What the queue holds at the triangle's end. */
 PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
                        const unsigned F)
 {
-    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), (1u << q->n) - 1u, c, F, NULL);
+    const unsigned tail = (1u << q->n) - 1u;
+#if PL_W == 8
+    if (q->pending) {
+        const sr__yi2 x2 = {q->px, PL_LOADUI(q->x)}, y2 = {q->py, PL_LOADUI(q->y)};
+        phong_batch_8x2(rs, pt, x2, y2, 0xffu | tail << 8, c, F, NULL);
+        return;
+    }
+#endif
+    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), tail, c, F, NULL);
 }
 #endif
 

@@ -450,27 +450,36 @@ static void test_pow_spec_lanes(void **state)
     int ns = 0;
     for (int p = 0; p <= 130; p++) shin[ns++] = (float)p;
     shin[ns++] = 256, shin[ns++] = 1024, shin[ns++] = 65536, shin[ns++] = 7.3f, shin[ns++] = 0.5f;
+    /* every lane code: 4 (SSE2), 8 and two 8-lane halves (AVX2), 16 and
+     * two 16-lane halves (AVX-512), each through a context of its level */
+    static const struct {
+        sr_simd level;
+        int width;
+    } runs[] = {{SR_SIMD_SSE2, 4}, {SR_SIMD_AVX2, 8}, {SR_SIMD_AVX2, 16}, {SR_SIMD_AVX512, 16}, {SR_SIMD_AVX512, 32}};
     int bad = 0, widths = 0;
-    for (int w = 4; w <= 32; w *= 2) {
-        if (!sr__pow_spec_lanes(f->ctx, w, base, v, 0, 1)) continue; /* the CPU lacks it */
+    for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+        sr_context *lc = f->level[runs[r].level];
+        const int w = runs[r].width;
+        if (!lc) continue; /* the CPU lacks the level */
+        assert_true(sr__pow_spec_lanes(lc, w, base, v, 0, 1));
         widths++;
         for (int si = 0; si < ns; si++)
             for (int off = 0; off < n; off += 37) {
                 float ref[37], got[37];
-                assert_true(sr__pow_spec_lanes(f->ctx, 1, base + off, ref, 37, shin[si]));
-                assert_true(sr__pow_spec_lanes(f->ctx, w, base + off, got, 37, shin[si]));
+                assert_true(sr__pow_spec_lanes(lc, 1, base + off, ref, 37, shin[si]));
+                assert_true(sr__pow_spec_lanes(lc, w, base + off, got, 37, shin[si]));
                 for (int i = 0; i < 37; i++)
                     if (memcmp(&ref[i], &got[i], sizeof(float)) != 0) {
                         if (bad++ < 5)
-                            print_message("%d lanes, shininess %g base %a: %a, scalar %a\n", w, (double)shin[si],
-                                          (double)base[off + i], (double)got[i], (double)ref[i]);
+                            print_message("level %d, %d lanes, shininess %g base %a: %a, scalar %a\n",
+                                          (int)runs[r].level, w, (double)shin[si], (double)base[off + i],
+                                          (double)got[i], (double)ref[i]);
                     }
             }
     }
-    print_message("%d lane widths compared\n", widths);
-    /* every width the CPU has was compared: 4 (SSE2), 8 (AVX2), 16 and 32 (AVX-512) */
+    print_message("%d lane codes compared\n", widths);
     const sr_simd have = sr_context_simd(f->ctx);
-    assert_int_equal(widths, have >= SR_SIMD_AVX512 ? 4 : have >= SR_SIMD_AVX2 ? 2 : have >= SR_SIMD_SSE2 ? 1 : 0);
+    assert_int_equal(widths, have >= SR_SIMD_AVX512 ? 5 : have >= SR_SIMD_AVX2 ? 3 : have >= SR_SIMD_SSE2 ? 1 : 0);
     assert_int_equal(bad, 0);
 }
 
