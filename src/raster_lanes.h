@@ -16,6 +16,7 @@
 #define phong_queue PL(phong_queue)
 #define phong_group PL(phong_group)
 #define phong_append PL(phong_append)
+#define pq_write_group PL(pq_write_group)
 #define cover PL(cover)
 #define cover_init PL(cover_init)
 #define edge_mask PL(edge_mask)
@@ -256,16 +257,50 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
  * each group back with one expand and one masked store. Narrower, the
  * queue holds at most (PL_W - 1) + PL_W entries and each full batch is
  * shaded and stored at once. */
-#if PL_W == 16
+#if PL_W >= 8
 #define PQ_PIXELS 512
 #define PQ_GROUPS 128
+#define PQ_BATCH (2 * PL_W) /* two chains of PL_W lanes a call */
+#if PL_W == 16
+#define phong_batch2 phong_batch_32
+#define PQ_LOAD2 PL_LOADUI_2
+#else
+#define phong_batch2 phong_batch_8x2
+#define PQ_LOAD2 y2_loadui
+#endif
 typedef struct phong_queue {
     int n, ng;
-    int32_t x[PQ_PIXELS + 32], y[PQ_PIXELS + 32]; /* + the last batch's tail lanes */
-    uint32_t rgba[PQ_PIXELS + 32];
+    int32_t x[PQ_PIXELS + PQ_BATCH], y[PQ_PIXELS + PQ_BATCH]; /* + the last batch's tail lanes */
+    uint32_t rgba[PQ_PIXELS + PQ_BATCH];
     uint8_t *dst[PQ_GROUPS]; /* the group's first pixel */
-    uint16_t mask[PQ_GROUPS];
+    uint16_t mask[PQ_GROUPS]; /* its lanes; at 8 lanes bit 8: the row's last, short group */
 } phong_queue;
+
+/* Writes the queued pixels of group g (its lanes' values start at src). */
+PL_FN void pq_write_group(const phong_queue *q, int g, const uint32_t *src)
+{
+#if PL_W == 16
+    const __mmask16 m = (__mmask16)q->mask[g];
+    _mm512_mask_storeu_epi32((void *)q->dst[g], m, _mm512_maskz_expand_epi32(m, PL_LOADUI(src)));
+#else
+    const unsigned m = q->mask[g] & 0xffu;
+    if (q->mask[g] >> 8) { /* at the framebuffer's right edge: lane by lane */
+        int k = 0;
+        for (int i = 0; i < 8; i++)
+            if (m >> i & 1) memcpy(q->dst[g] + 4 * i, src + k++, 4);
+        return;
+    }
+    /* expand: lane i takes the value of its rank among the set lanes (pdep
+     * of the byte indices 0, 1, 2, ... into the set lanes' bytes), then the
+     * group's row is blended: its other lanes keep their bytes */
+    const uint64_t spread = _pdep_u64(m, 0x0101010101010101ull) * 0xffu;
+    const uint64_t rank = _pdep_u64(0x0706050403020100ull, spread);
+    const __m256i idx = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128((long long)rank));
+    const __m256i ex = _mm256_permutevar8x32_epi32(PL_LOADUI(src), idx);
+    const PL_I old = PL_LOADUI(q->dst[g]);
+    PL_STOREUI(q->dst[g], PL_F2I(PL_SEL(PL_MFROMBITS(m), PL_I2F(ex), PL_I2F(old))));
+#endif
+}
 
 /* Shades everything queued and writes it; the queue is then empty. */
 PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
@@ -274,25 +309,24 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
     if (q->n == 0) return;
     sr_framebuffer *fb = rs->fb;
     /* the last batch's lanes past n: defined values, never written */
-    PL_STOREUI(q->x + q->n, PL_SET1I(0)), PL_STOREUI(q->x + q->n + 16, PL_SET1I(0));
-    PL_STOREUI(q->y + q->n, PL_SET1I(0)), PL_STOREUI(q->y + q->n + 16, PL_SET1I(0));
+    PL_STOREUI(q->x + q->n, PL_SET1I(0)), PL_STOREUI(q->x + q->n + PL_W, PL_SET1I(0));
+    PL_STOREUI(q->y + q->n, PL_SET1I(0)), PL_STOREUI(q->y + q->n + PL_W, PL_SET1I(0));
     /* the float target takes the batch's own per-lane stores */
     uint32_t *out = fb->color ? NULL : q->rgba;
     int i = 0;
-    for (; i + 32 <= q->n; i += 32)
-        phong_batch_32(rs, pt, PL_LOADUI_2(q->x + i), PL_LOADUI_2(q->y + i), ~0u, c, F, out ? out + i : NULL);
+    for (; i + PQ_BATCH <= q->n; i += PQ_BATCH)
+        phong_batch2(rs, pt, PQ_LOAD2(q->x + i), PQ_LOAD2(q->y + i), ~0u >> (32 - PQ_BATCH), c, F,
+                     out ? out + i : NULL);
     if (i < q->n)
-        phong_batch_32(rs, pt, PL_LOADUI_2(q->x + i), PL_LOADUI_2(q->y + i), (1u << (q->n - i)) - 1u, c, F,
-                       out ? out + i : NULL);
+        phong_batch2(rs, pt, PQ_LOAD2(q->x + i), PQ_LOAD2(q->y + i), (1u << (q->n - i)) - 1u, c, F,
+                     out ? out + i : NULL);
     if (out) {
-        /* the last group's 16-lane read may pass the last batch's end */
+        /* the last group's PL_W-lane read may pass the last batch's end */
         PL_STOREUI(q->rgba + q->n, PL_SET1I(0));
         int at = 0;
         for (int g = 0; g < q->ng; g++) {
-            const __mmask16 m = (__mmask16)q->mask[g];
-            const PL_I v = PL_LOADUI(q->rgba + at);
-            _mm512_mask_storeu_epi32((void *)q->dst[g], m, _mm512_maskz_expand_epi32(m, v));
-            at += (int)PL_COUNT(q->mask[g]);
+            pq_write_group(q, g, q->rgba + at);
+            at += (int)PL_COUNT(q->mask[g] & PL_ALL);
         }
     }
     q->n = q->ng = 0;
@@ -303,50 +337,43 @@ PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
+#if PL_W == 16
     PL_STOREUI(q->x + q->n, _mm512_maskz_compress_epi32((__mmask16)mask, xv));
+    const unsigned flags = 0;
+#else
+    /* compress the passing lanes' x to the front: the lane numbers of the
+     * set bits, by pext over a byte per lane, then one permute */
+    const uint64_t spread = _pdep_u64(mask, 0x0101010101010101ull) * 0xffu;
+    const uint64_t order = _pext_u64(0x0706050403020100ull, spread);
+    const __m256i idx = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128((long long)order));
+    PL_STOREUI(q->x + q->n, _mm256_permutevar8x32_epi32(xv, idx));
+    const unsigned flags = x + PL_W > rs->fb->width ? 0x100u : 0u;
+#endif
     PL_STOREUI(q->y + q->n, PL_SET1I(y));
     q->n += (int)PL_COUNT(mask);
     q->dst[q->ng] = rs->fb->rgba8 + ((size_t)y * (size_t)rs->fb->width + (size_t)x) * 4;
-    q->mask[q->ng++] = (uint16_t)mask;
-    if (q->n > PQ_PIXELS - 16 || q->ng == PQ_GROUPS) phong_drain(rs, pt, q, c, F);
+    q->mask[q->ng++] = (uint16_t)(mask | flags);
+    if (q->n > PQ_PIXELS - PL_W || q->ng == PQ_GROUPS) phong_drain(rs, pt, q, c, F);
 }
+#undef phong_batch2
+#undef PQ_LOAD2
 #else
 typedef struct phong_queue {
     int x[2 * PL_W], y[2 * PL_W], n;
-#if PL_W == 8
-    bool pending; /* a full batch waits in px, py for its pair */
-    PL_I px, py;
-#endif
 } phong_queue;
 
 /* Appends lanes `mask` of row y (x + i in lane i) and returns true when
  * the queue holds a full batch, which it then leaves in *bx, *by. */
 PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, PL_I *by)
 {
-    const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
-    const int k = (int)PL_COUNT(mask);
     /* every slot this group can fill gets y in one store, x lane by lane
      * (or in one store) */
     PL_STOREUI(q->y + q->n, PL_SET1I(y));
-    if (mask == PL_ALL) {
-        PL_STOREUI(q->x + q->n, xv);
-    } else {
-#if PL_W == 8
-        /* compress the passing lanes' x to the front: the lane numbers of
-         * the set bits, by pext over a byte per lane, then one permute
-         * (the stores past them land in the queue's spare half) */
-        const uint64_t spread = _pdep_u64((unsigned)mask, 0x0101010101010101ull) * 0xffu;
-        const uint64_t order = _pext_u64(0x0706050403020100ull, spread);
-        const __m256i idx = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128((long long)order));
-        PL_STOREUI(q->x + q->n, _mm256_permutevar8x32_epi32(xv, idx));
-#else
-        int qn = q->n;
+    int qn = q->n;
 #define APPEND(i) q->x[qn] = x + (i), qn += mask >> (i) & 1
-        APPEND(0), APPEND(1), APPEND(2), APPEND(3);
+    APPEND(0), APPEND(1), APPEND(2), APPEND(3);
 #undef APPEND
-#endif
-    }
-    q->n += k;
+    q->n = qn;
     if (q->n < PL_W) return false;
     *bx = PL_LOADUI(q->x);
     *by = PL_LOADUI(q->y);
@@ -361,33 +388,14 @@ PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     PL_I bx, by;
-    if (!phong_append(q, x, y, mask, &bx, &by)) return;
-#if PL_W == 8
-    /* two full batches are shaded together: two chains interleaved */
-    if (!q->pending) {
-        q->px = bx, q->py = by, q->pending = true;
-        return;
-    }
-    q->pending = false;
-    phong_batch_8x2(rs, pt, (sr__yi2){q->px, bx}, (sr__yi2){q->py, by}, 0xffffu, c, F, NULL);
-#else
-    phong_batch(rs, pt, bx, by, PL_ALL, c, F, NULL);
-#endif
+    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, pt, bx, by, PL_ALL, c, F, NULL);
 }
 
 /* What the queue holds at the triangle's end. */
 PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
                        const unsigned F)
 {
-    const unsigned tail = (1u << q->n) - 1u;
-#if PL_W == 8
-    if (q->pending) {
-        const sr__yi2 x2 = {q->px, PL_LOADUI(q->x)}, y2 = {q->py, PL_LOADUI(q->y)};
-        phong_batch_8x2(rs, pt, x2, y2, 0xffu | tail << 8, c, F, NULL);
-        return;
-    }
-#endif
-    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), tail, c, F, NULL);
+    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), (1u << q->n) - 1u, c, F, NULL);
 }
 #endif
 
@@ -443,8 +451,8 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     const PL_V ox = PL_SET1(tri->ox), zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     const size_t width = (size_t)fb->width;
     phong_queue q;
-#if PL_W == 16
-    q.n = q.ng = 0; /* ~7.6 KiB: only the counts need a value */
+#if PL_W >= 8
+    q.n = q.ng = 0; /* several KiB: only the counts need a value */
 #else
     memset(&q, 0, sizeof q);
 #endif
@@ -504,6 +512,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
 #undef phong_queue
 #undef phong_group
 #undef phong_append
+#undef pq_write_group
 #undef cover
 #undef cover_init
 #undef edge_mask

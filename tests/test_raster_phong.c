@@ -116,6 +116,11 @@ static int setup(void **state)
         f->nrm[i] = sr_vec3_normalize(sr_v3(r[3] - 0.5f, r[4] - 0.5f, r[5] + 0.2f));
         f->idx[i] = (uint32_t)i;
     }
+    /* one triangle over the framebuffer's right and bottom edges: its rows
+     * end in a short group (101 = 6 x 16 + 5 = 12 x 8 + 5 pixels), which
+     * the lane code writes lane by lane or masked */
+    f->pos[9] = sr_v3(0.2f, -1.6f, -1.6f), f->pos[10] = sr_v3(2.5f, -1.6f, -1.6f);
+    f->pos[11] = sr_v3(2.5f, 0.6f, -1.6f);
     f->nrm[1] = sr_vec3_neg(f->nrm[0]);
     for (int i = NR - 3; i < NR; i++) f->nrm[i] = sr_v3(0, 0, 0);
     f->rnd = ts_mesh(NR, f->pos, f->nrm, NULL, NR / 3, f->idx);
