@@ -250,13 +250,13 @@ PL_FN uint64_t rows_color(const sr__tri *tri, sr_framebuffer *fb, int x0, int y0
  * time whatever row they come from, so the lanes stay full on the short
  * rows of small triangles.
  *
- * With 16 lanes the queue holds up to PQ_PIXELS pixels and the groups they
- * came from: the walk only appends (a compress and two stores, nothing it
- * must wait for), then a drain shades them 32 at a time into `rgba`
- * (phong_batch_32: two chains interleaved, see lanes_begin.h) and writes
- * each group back with one expand and one masked store. Narrower, the
- * queue holds at most (PL_W - 1) + PL_W entries and each full batch is
- * shaded and stored at once. */
+ * With 16 or 8 lanes the queue holds up to PQ_PIXELS pixels and the groups
+ * they came from: the walk only appends (a compress and two stores, nothing
+ * it must wait for), then a drain shades them 2 PL_W at a time into `rgba`
+ * (phong_batch_32 or phong_batch_8x2: two chains interleaved, see
+ * lanes_begin.h) and writes each group back (an expand, then a masked or
+ * blended store). With 4 lanes the queue holds at most (PL_W - 1) + PL_W
+ * entries and each full batch is shaded and stored at once. */
 #if PL_W >= 8
 #define PQ_PIXELS 512
 #define PQ_GROUPS 128
