@@ -1,13 +1,15 @@
 /* lanes_begin.h: the vector operations of the lane templates for one width.
- * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, 16: AVX-512, 32: two
- * AVX-512 halves), includes this, then its templates (shade_lanes.h is
- * included here; raster_lanes.h, which includes phong_lanes.h; phong_lanes.h
- * alone at 32; vertex_lanes.h in vertex.c), then lanes_end.h.
+ * The includer defines SR__LANES_W (4: SSE2, 8: AVX2, 16: AVX-512, or with
+ * SR__LANES_PAIR8 two AVX2 halves; 32: two AVX-512 halves), includes this,
+ * then its templates (shade_lanes.h is included here; raster_lanes.h, which
+ * includes phong_lanes.h; phong_lanes.h alone for the two pair widths;
+ * vertex_lanes.h in vertex.c), then lanes_end.h.
  * Every arithmetic operation is one intrinsic with IEEE single-precision
  * semantics (no FMA, no approximations), so each width computes the scalar
  * code's exact bits. Masks have their own type, PL_M (the compares' result;
- * a vector at 4 and 8 lanes, a k-register at 16, two at 32): PL_MAND/PL_MOR combine
- * them, PL_MASKZ(m, v) keeps v where m (+0 elsewhere), PL_MASKZN where not
+ * a vector at 4 and 8 lanes and in the AVX2 pair, a k-register at 16, two
+ * at 32): PL_MAND/PL_MOR combine them, PL_MASKZ(m, v) keeps v where m (+0
+ * elsewhere), PL_MASKZN where not
  * m, PL_SEL(m, a, b) selects, PL_MBITS gives lane i's flag as bit i. */
 #include "simd.h"
 #ifndef SOFTRAST_LANES_ONCE
@@ -127,7 +129,6 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_BIT_LANES _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)
 #define PL_MFROMBITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
-#define PL_MULLOI _mm256_mullo_epi32
 #elif SR__LANES_W == 16 && defined SR__LANES_PAIR8
 /* 16 lanes as two 8-lane AVX2 halves, each operation done on both: the
  * AVX2 counterpart of the 32-lane pair below (two dependency chains

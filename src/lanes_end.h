@@ -57,7 +57,6 @@
 #undef PL_LOADUI
 #undef PL_STOREUI
 #undef PL_IOTA
-#undef PL_MULLOI
 #undef PL_LOADUI_2
 #undef PL_BIT_LANES
 

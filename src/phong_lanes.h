@@ -69,7 +69,7 @@ static void sr__phong_tri_init(sr__phong_tri *pt, const sr__raster_state *rs, co
  * target). Every value is a function of the pixel alone, so gathering
  * pixels of different rows into one batch changes no bit. Not inlined: the
  * walks that call it keep their registers (measured: no slower); unused at
- * 16 lanes, whose rows call the 32. */
+ * 8 and 16 lanes, whose rows call the two-chain widths. */
 SR__NOINLINE PL_TARGET __attribute__((unused)) static void
 phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes, sr__counters *c,
             const unsigned F, uint32_t *rgba_out)
@@ -122,19 +122,6 @@ phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I y
         PL_STOREUI(rgba_out, px);
         return;
     }
-#if PL_W == 8
-    if (lanes == PL_ALL && !fb->color) {
-        /* the 8-lane rows' full batches: pixel indices in int32 lanes
-         * (y * width + x < 2^30: SR_MAX_FRAMEBUFFER_SIZE is 2^15 a side),
-         * then plain stores */
-        int32_t at32[PL_W];
-        PL_STOREUI(at32, PL_ADDI(PL_MULLOI(yi, PL_SET1I(fb->width)), xi));
-        uint32_t out[PL_W], *dst = (uint32_t *)(void *)fb->rgba8;
-        PL_STOREUI(out, px);
-        for (int i = 0; i < PL_W; i++) memcpy(dst + at32[i], &out[i], 4);
-        return;
-    }
-#endif
     uint32_t out[PL_W];
     PL_STOREUI(out, px);
     int32_t xs[PL_W], ys[PL_W];

@@ -369,11 +369,16 @@ PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, P
     /* every slot this group can fill gets y in one store, x lane by lane
      * (or in one store) */
     PL_STOREUI(q->y + q->n, PL_SET1I(y));
-    int qn = q->n;
+    if (mask == PL_ALL) {
+        PL_STOREUI(q->x + q->n, PL_ADDI(PL_SET1I(x), PL_IOTA));
+        q->n += PL_W;
+    } else {
+        int qn = q->n;
 #define APPEND(i) q->x[qn] = x + (i), qn += mask >> (i) & 1
-    APPEND(0), APPEND(1), APPEND(2), APPEND(3);
+        APPEND(0), APPEND(1), APPEND(2), APPEND(3);
 #undef APPEND
-    q->n = qn;
+        q->n = qn;
+    }
     if (q->n < PL_W) return false;
     *bx = PL_LOADUI(q->x);
     *by = PL_LOADUI(q->y);

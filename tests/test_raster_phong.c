@@ -1,5 +1,6 @@
 /* test_raster_phong.c: the fast Phong variant (the built-in GL terms inlined,
- * 16 pixels at a time with AVX-512, 8 with AVX2, 4 with SSE2, or the scalar rows: every
+ * 32 pixels a call with AVX-512, 16 with AVX2 (two chains of 16 or 8 lanes),
+ * 4 with SSE2, or the scalar rows: every
  * SIMD level the machine has is drawn, through sr_context_desc.simd)
  * gives byte for byte what the general path (force_general: the plain
  * scalar sr__shade) gives, over a matrix of scenes: point, directional and
