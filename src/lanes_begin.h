@@ -16,6 +16,48 @@
 #define SOFTRAST_LANES_ONCE
 /* popcount of 4 bits without POPCNT (baseline x86-64) */
 static inline unsigned count4(unsigned mask) { return (unsigned)((0x4332322132212110u >> (mask * 4)) & 15u); }
+/* What both pair widths (two halves of N bits: 256, AVX2; 512, AVX-512)
+ * do half by half alike, as functions P##name on the float pair T and the
+ * int pair TI; FN gives the attributes (the block's targets). */
+#define SR__PAIR_BIN(FN, P, name, T, op)                                                                           \
+    FN T P##name(T x, T y) { return (T){op(x.a, y.a), op(x.b, y.b)}; }
+#define SR__PAIR_UN(FN, P, name, R, A, op)                                                                         \
+    FN R P##name(A x) { return (R){op(x.a), op(x.b)}; }
+#define SR__PAIR_OPS(FN, P, T, TI, N)                                                                              \
+    SR__PAIR_BIN(FN, P, add, T, _mm##N##_add_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, sub, T, _mm##N##_sub_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, mul, T, _mm##N##_mul_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, div, T, _mm##N##_div_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, min, T, _mm##N##_min_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, max, T, _mm##N##_max_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, and, T, _mm##N##_and_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, andnot, T, _mm##N##_andnot_ps)                                                             \
+    SR__PAIR_BIN(FN, P, or, T, _mm##N##_or_ps)                                                                     \
+    SR__PAIR_BIN(FN, P, xor, T, _mm##N##_xor_ps)                                                                   \
+    SR__PAIR_BIN(FN, P, ori, TI, _mm##N##_or_si##N)                                                                \
+    SR__PAIR_BIN(FN, P, andi, TI, _mm##N##_and_si##N)                                                              \
+    SR__PAIR_BIN(FN, P, addi, TI, _mm##N##_add_epi32)                                                              \
+    SR__PAIR_BIN(FN, P, subi, TI, _mm##N##_sub_epi32)                                                              \
+    SR__PAIR_BIN(FN, P, andnoti, TI, _mm##N##_andnot_si##N)                                                        \
+    SR__PAIR_UN(FN, P, sqrt, T, T, _mm##N##_sqrt_ps)                                                               \
+    SR__PAIR_UN(FN, P, itof, T, TI, _mm##N##_cvtepi32_ps)                                                          \
+    SR__PAIR_UN(FN, P, ftoi, TI, T, _mm##N##_cvttps_epi32)                                                         \
+    SR__PAIR_UN(FN, P, f2i, TI, T, _mm##N##_castps_si##N)                                                          \
+    SR__PAIR_UN(FN, P, i2f, T, TI, _mm##N##_castsi##N##_ps)                                                        \
+    FN T P##set1(float f) { return (T){_mm##N##_set1_ps(f), _mm##N##_set1_ps(f)}; }                                \
+    FN TI P##set1i(int v) { return (TI){_mm##N##_set1_epi32(v), _mm##N##_set1_epi32(v)}; }                          \
+    FN T P##zero(void) { return (T){_mm##N##_setzero_ps(), _mm##N##_setzero_ps()}; }                               \
+    FN TI P##slli(TI x, int n) { return (TI){_mm##N##_slli_epi32(x.a, n), _mm##N##_slli_epi32(x.b, n)}; }          \
+    FN T P##loadu(const float *p) { return (T){_mm##N##_loadu_ps(p), _mm##N##_loadu_ps(p + N / 32)}; }             \
+    FN void P##storeu(float *p, T v) { _mm##N##_storeu_ps(p, v.a), _mm##N##_storeu_ps(p + N / 32, v.b); }          \
+    FN TI P##loadui(const void *p)                                                                                 \
+    {                                                                                                              \
+        return (TI){_mm##N##_loadu_si##N(p), _mm##N##_loadu_si##N((const void *)((const char *)p + N / 8))};       \
+    }                                                                                                              \
+    FN void P##storeui(void *p, TI v)                                                                              \
+    {                                                                                                              \
+        _mm##N##_storeu_si##N(p, v.a), _mm##N##_storeu_si##N((void *)((char *)p + N / 8), v.b);                    \
+    }
 #endif
 
 #if SR__LANES_W == 4
@@ -128,7 +170,8 @@ static inline unsigned count4(unsigned mask) { return (unsigned)((0x433232213221
 #define PL_STOREUI(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define PL_IOTA _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)
 #define PL_BIT_LANES _mm256_set_epi32(128, 64, 32, 16, 8, 4, 2, 1)
-#define PL_MFROMBITS(m) PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
+#define PL_MFROMBITS(m)                                                                                            \
+    PL_I2F(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32((int)(m)), PL_BIT_LANES), PL_BIT_LANES))
 #elif SR__LANES_W == 16 && defined SR__LANES_PAIR8
 /* 16 lanes as two 8-lane AVX2 halves, each operation done on both: the
  * AVX2 counterpart of the 32-lane pair below (two dependency chains
@@ -147,26 +190,12 @@ typedef struct sr__yi2 {
     __m256i a, b;
 } sr__yi2;
 #define Y2_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
-#define Y2_BIN(name, T, op)                                                                                        \
-    Y2_FN T name(T x, T y) { return (T){op(x.a, y.a), op(x.b, y.b)}; }
-Y2_BIN(y2_add, sr__y2, _mm256_add_ps)
-Y2_BIN(y2_sub, sr__y2, _mm256_sub_ps)
-Y2_BIN(y2_mul, sr__y2, _mm256_mul_ps)
-Y2_BIN(y2_div, sr__y2, _mm256_div_ps)
-Y2_BIN(y2_min, sr__y2, _mm256_min_ps)
-Y2_BIN(y2_max, sr__y2, _mm256_max_ps)
-Y2_BIN(y2_and, sr__y2, _mm256_and_ps)
-Y2_BIN(y2_andnot, sr__y2, _mm256_andnot_ps)
-Y2_BIN(y2_or, sr__y2, _mm256_or_ps)
-Y2_BIN(y2_xor, sr__y2, _mm256_xor_ps)
-Y2_BIN(y2_ori, sr__yi2, _mm256_or_si256)
-Y2_BIN(y2_andi, sr__yi2, _mm256_and_si256)
-Y2_BIN(y2_addi, sr__yi2, _mm256_add_epi32)
-Y2_BIN(y2_subi, sr__yi2, _mm256_sub_epi32)
-Y2_BIN(y2_andnoti, sr__yi2, _mm256_andnot_si256)
-#undef Y2_BIN
+SR__PAIR_OPS(Y2_FN, y2_, sr__y2, sr__yi2, 256)
 #define Y2_CMP(name, pred)                                                                                         \
-    Y2_FN sr__y2 name(sr__y2 x, sr__y2 y) { return (sr__y2){_mm256_cmp_ps(x.a, y.a, pred), _mm256_cmp_ps(x.b, y.b, pred)}; }
+    Y2_FN sr__y2 name(sr__y2 x, sr__y2 y)                                                                          \
+    {                                                                                                              \
+        return (sr__y2){_mm256_cmp_ps(x.a, y.a, pred), _mm256_cmp_ps(x.b, y.b, pred)};                             \
+    }
 Y2_CMP(y2_gt, _CMP_GT_OQ)
 Y2_CMP(y2_lt, _CMP_LT_OQ)
 Y2_CMP(y2_ge, _CMP_GE_OQ)
@@ -206,25 +235,6 @@ Y2_FN sr__y2 y2_sel(sr__y2 m, sr__y2 x, sr__y2 y)
 {
     return (sr__y2){_mm256_blendv_ps(y.a, x.a, m.a), _mm256_blendv_ps(y.b, x.b, m.b)};
 }
-Y2_FN sr__y2 y2_sqrt(sr__y2 x) { return (sr__y2){_mm256_sqrt_ps(x.a), _mm256_sqrt_ps(x.b)}; }
-Y2_FN sr__y2 y2_set1(float f) { return (sr__y2){_mm256_set1_ps(f), _mm256_set1_ps(f)}; }
-Y2_FN sr__yi2 y2_set1i(int v) { return (sr__yi2){_mm256_set1_epi32(v), _mm256_set1_epi32(v)}; }
-Y2_FN sr__y2 y2_zero(void) { return (sr__y2){_mm256_setzero_ps(), _mm256_setzero_ps()}; }
-Y2_FN sr__y2 y2_loadu(const float *p) { return (sr__y2){_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8)}; }
-Y2_FN void y2_storeu(float *p, sr__y2 v) { _mm256_storeu_ps(p, v.a), _mm256_storeu_ps(p + 8, v.b); }
-Y2_FN sr__yi2 y2_loadui(const void *p)
-{
-    return (sr__yi2){_mm256_loadu_si256((const __m256i *)p), _mm256_loadu_si256((const __m256i *)((const char *)p + 32))};
-}
-Y2_FN void y2_storeui(void *p, sr__yi2 v)
-{
-    _mm256_storeu_si256((__m256i *)p, v.a), _mm256_storeu_si256((__m256i *)((char *)p + 32), v.b);
-}
-Y2_FN sr__y2 y2_itof(sr__yi2 x) { return (sr__y2){_mm256_cvtepi32_ps(x.a), _mm256_cvtepi32_ps(x.b)}; }
-Y2_FN sr__yi2 y2_ftoi(sr__y2 x) { return (sr__yi2){_mm256_cvttps_epi32(x.a), _mm256_cvttps_epi32(x.b)}; }
-Y2_FN sr__yi2 y2_slli(sr__yi2 x, int n) { return (sr__yi2){_mm256_slli_epi32(x.a, n), _mm256_slli_epi32(x.b, n)}; }
-Y2_FN sr__yi2 y2_f2i(sr__y2 x) { return (sr__yi2){_mm256_castps_si256(x.a), _mm256_castps_si256(x.b)}; }
-Y2_FN sr__y2 y2_i2f(sr__yi2 x) { return (sr__y2){_mm256_castsi256_ps(x.a), _mm256_castsi256_ps(x.b)}; }
 Y2_FN sr__yi2 y2_iota(void)
 {
     const __m256i lo = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
@@ -361,24 +371,7 @@ typedef struct sr__i2 {
     __m512i a, b;
 } sr__i2;
 #define P2_FN static inline __attribute__((always_inline, target(PL_TARGETS)))
-#define P2_BIN(name, T, op)                                                                                        \
-    P2_FN T name(T x, T y) { return (T){op(x.a, y.a), op(x.b, y.b)}; }
-P2_BIN(p2_add, sr__v2, _mm512_add_ps)
-P2_BIN(p2_sub, sr__v2, _mm512_sub_ps)
-P2_BIN(p2_mul, sr__v2, _mm512_mul_ps)
-P2_BIN(p2_div, sr__v2, _mm512_div_ps)
-P2_BIN(p2_min, sr__v2, _mm512_min_ps)
-P2_BIN(p2_max, sr__v2, _mm512_max_ps)
-P2_BIN(p2_and, sr__v2, _mm512_and_ps)
-P2_BIN(p2_andnot, sr__v2, _mm512_andnot_ps)
-P2_BIN(p2_or, sr__v2, _mm512_or_ps)
-P2_BIN(p2_xor, sr__v2, _mm512_xor_ps)
-P2_BIN(p2_ori, sr__i2, _mm512_or_si512)
-P2_BIN(p2_andi, sr__i2, _mm512_and_si512)
-P2_BIN(p2_addi, sr__i2, _mm512_add_epi32)
-P2_BIN(p2_subi, sr__i2, _mm512_sub_epi32)
-P2_BIN(p2_andnoti, sr__i2, _mm512_andnot_si512)
-#undef P2_BIN
+SR__PAIR_OPS(P2_FN, p2_, sr__v2, sr__i2, 512)
 typedef struct sr__m2 {
     __mmask16 a, b;
 } sr__m2;
@@ -417,27 +410,11 @@ P2_FN sr__i2 p2_maskzni(sr__m2 m, sr__i2 v)
 {
     return (sr__i2){_mm512_maskz_mov_epi32(_knot_mask16(m.a), v.a), _mm512_maskz_mov_epi32(_knot_mask16(m.b), v.b)};
 }
-P2_FN sr__v2 p2_sqrt(sr__v2 x) { return (sr__v2){_mm512_sqrt_ps(x.a), _mm512_sqrt_ps(x.b)}; }
-P2_FN sr__v2 p2_set1(float f) { return (sr__v2){_mm512_set1_ps(f), _mm512_set1_ps(f)}; }
-P2_FN sr__i2 p2_set1i(int v) { return (sr__i2){_mm512_set1_epi32(v), _mm512_set1_epi32(v)}; }
-P2_FN sr__v2 p2_zero(void) { return (sr__v2){_mm512_setzero_ps(), _mm512_setzero_ps()}; }
 P2_FN unsigned p2_movemask(sr__v2 m)
 {
     return (unsigned)_mm512_movepi32_mask(_mm512_castps_si512(m.a)) |
            (unsigned)_mm512_movepi32_mask(_mm512_castps_si512(m.b)) << 16;
 }
-P2_FN sr__v2 p2_loadu(const float *p) { return (sr__v2){_mm512_loadu_ps(p), _mm512_loadu_ps(p + 16)}; }
-P2_FN void p2_storeu(float *p, sr__v2 v) { _mm512_storeu_ps(p, v.a), _mm512_storeu_ps(p + 16, v.b); }
-P2_FN sr__i2 p2_loadui(const void *p)
-{
-    return (sr__i2){_mm512_loadu_si512(p), _mm512_loadu_si512((const char *)p + 64)};
-}
-P2_FN void p2_storeui(void *p, sr__i2 v) { _mm512_storeu_si512(p, v.a), _mm512_storeu_si512((char *)p + 64, v.b); }
-P2_FN sr__v2 p2_itof(sr__i2 x) { return (sr__v2){_mm512_cvtepi32_ps(x.a), _mm512_cvtepi32_ps(x.b)}; }
-P2_FN sr__i2 p2_ftoi(sr__v2 x) { return (sr__i2){_mm512_cvttps_epi32(x.a), _mm512_cvttps_epi32(x.b)}; }
-P2_FN sr__i2 p2_slli(sr__i2 x, unsigned n) { return (sr__i2){_mm512_slli_epi32(x.a, n), _mm512_slli_epi32(x.b, n)}; }
-P2_FN sr__i2 p2_f2i(sr__v2 x) { return (sr__i2){_mm512_castps_si512(x.a), _mm512_castps_si512(x.b)}; }
-P2_FN sr__v2 p2_i2f(sr__i2 x) { return (sr__v2){_mm512_castsi512_ps(x.a), _mm512_castsi512_ps(x.b)}; }
 P2_FN sr__v2 p2_sel(sr__m2 m, sr__v2 x, sr__v2 y)
 {
     return (sr__v2){_mm512_mask_blend_ps(m.a, y.a, x.a), _mm512_mask_blend_ps(m.b, y.b, x.b)};
