@@ -181,6 +181,14 @@ int sr__clip_polygon(const sr__vtx *in, int n, int nvar, unsigned planes, float 
 /* clip.c: the guard band |x_ndc| <= g for a viewport `size` pixels wide,
  * chosen so |x_pixels| stays below 2^19 (the fixed-point range of setup.c). */
 float sr__guard_band(int size);
+/* The shininess as an integer power for sr__pow_spec's squarings, or -1
+ * (powf): integral values in [0, 65536] (sr_draw rejects negative ones;
+ * the test hook below may pass anything, so the range is checked first). */
+static inline int sr__pow_int(float shininess)
+{
+    return (shininess >= 0.0f && shininess <= 65536.0f && shininess == floorf(shininess)) ? (int)shininess : -1;
+}
+
 /* sr__pow_spec(base[i], shininess, its integer power) for i < n, through
  * the lane code of `width` at ctx->simd's level (1: the scalar function; 4:
  * SSE2; 8: AVX2; 16: AVX-512, or two 8-lane halves at the AVX2 level; 32:

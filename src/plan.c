@@ -251,7 +251,7 @@ sr_result sr__draw_resolve(sr_context *ctx, const sr_scene *scene, const sr_draw
      * it (gl_terms reads it for specular only; a model through its needs) */
     sh->local_viewer = local_viewer && (needs_view || general);
     sh->shininess = m->shininess;
-    sh->pow_int = (m->shininess == floorf(m->shininess) && m->shininess <= 65536.0f) ? (int)m->shininess : -1;
+    sh->pow_int = sr__pow_int(m->shininess);
     *out = s;
     /* the shader points into the setup itself */
     out->simd = ctx->simd;

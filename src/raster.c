@@ -211,7 +211,7 @@ bool sr__pow_spec_lanes(const sr_context *ctx, int width, const float *base, flo
     sr__shader sh;
     memset(&sh, 0, sizeof sh);
     sh.shininess = shininess;
-    sh.pow_int = (shininess == floorf(shininess) && shininess <= 65536.0f) ? (int)shininess : -1;
+    sh.pow_int = sr__pow_int(shininess);
     switch (width) {
 #ifdef SR__SIMD
 #ifdef SR__AVX2
