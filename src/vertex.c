@@ -125,24 +125,15 @@ static void vertex_screen_one(const sr__vertex_screen *scr, int i, const sr__vtx
 #include "lanes_begin.h"
 #include "vertex_lanes.h"
 #include "lanes_end.h"
-#undef vertex_lanes
-#undef lanes_snap
-#undef lanes_outcode
 #ifdef SR__AVX2
 #define SR__LANES_W 8
 #include "lanes_begin.h"
 #include "vertex_lanes.h"
 #include "lanes_end.h"
-#undef vertex_lanes
-#undef lanes_snap
-#undef lanes_outcode
 #define SR__LANES_W 16
 #include "lanes_begin.h"
 #include "vertex_lanes.h"
 #include "lanes_end.h"
-#undef vertex_lanes
-#undef lanes_snap
-#undef lanes_outcode
 #endif
 #endif
 

@@ -176,3 +176,7 @@ PL_TARGET static int vertex_lanes(const sr__draw_setup *s, int begin, int end, s
     }
     return i;
 }
+
+#undef vertex_lanes
+#undef lanes_snap
+#undef lanes_outcode
