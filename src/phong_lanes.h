@@ -29,39 +29,6 @@ PL_TARGET static void pow_spec_run(const sr__shader *sh, const float *base, floa
     }
 }
 
-#ifndef SOFTRAST_PHONG_TRI_ONCE
-#define SOFTRAST_PHONG_TRI_ONCE
-/* A triangle's constants for the Phong lanes, in scalars: the batch
- * broadcasts each where it uses it (a broadcast from memory costs a load,
- * as a vector would; per-triangle vectors cost ~60 stores a triangle). */
-typedef struct sr__phong_tri {
-    sr_vec3 n0, n1, n2, p0, p1, p2; /* normal and position: v0, d1, d2 */
-    sr_vec3 face, base;
-    float ox, oy, m10, m1x, m1y, m20, m2x, m2y, q0, qx, qy;
-    bool has_p, renorm;
-} sr__phong_tri;
-
-static void sr__phong_tri_init(sr__phong_tri *pt, const sr__raster_state *rs, const sr__tri *tri)
-{
-    const sr_plan *pl = rs->plan;
-    pt->has_p = pl->off_position >= 0;
-    pt->renorm = rs->renormalize;
-    const int on = pl->off_normal, op = pt->has_p ? pl->off_position : 0;
-    pt->n0 = sr_v3(tri->v0[on], tri->v0[on + 1], tri->v0[on + 2]);
-    pt->n1 = sr_v3(tri->d1[on], tri->d1[on + 1], tri->d1[on + 2]);
-    pt->n2 = sr_v3(tri->d2[on], tri->d2[on + 1], tri->d2[on + 2]);
-    pt->p0 = sr_v3(tri->v0[op], tri->v0[op + 1], tri->v0[op + 2]);
-    pt->p1 = sr_v3(tri->d1[op], tri->d1[op + 1], tri->d1[op + 2]);
-    pt->p2 = sr_v3(tri->d2[op], tri->d2[op + 1], tri->d2[op + 2]);
-    pt->face = tri->face_normal;
-    pt->base = rs->shader->base;
-    pt->ox = tri->ox, pt->oy = tri->oy;
-    pt->m10 = tri->m10, pt->m1x = tri->m1x, pt->m1y = tri->m1y;
-    pt->m20 = tri->m20, pt->m2x = tri->m2x, pt->m2y = tri->m2y;
-    pt->q0 = tri->q0, pt->qx = tri->qx, pt->qy = tri->qy;
-}
-#endif
-
 /* Shades the queued pixels (x, y of lane i) for the lanes of `lanes`: the
  * varyings of raster_impl, shade_pixel's normal, the lights, the output of
  * sr__write_pixel, into rgba_out (PL_W values; the caller writes them back)
@@ -71,7 +38,7 @@ static void sr__phong_tri_init(sr__phong_tri *pt, const sr__raster_state *rs, co
  * walks that call it keep their registers (measured: no slower); unused at
  * 8 and 16 lanes, whose rows call the two-chain widths. */
 SR__NOINLINE PL_TARGET __attribute__((unused)) static void
-phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I yi, unsigned lanes, sr__counters *c,
+phong_batch(const sr__raster_state *rs, const sr__tri *tri, PL_I xi, PL_I yi, unsigned lanes, sr__counters *c,
             const unsigned F, uint32_t *rgba_out)
 {
     const sr__shader *sh = rs->shader;
@@ -79,27 +46,32 @@ phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I y
     const PL_V zero = PL_ZERO(), one = PL_SET1(1.0f), half = PL_SET1(0.5f);
     const unsigned npass = PL_COUNT(lanes);
     /* dx and dy exactly as the scalar loop forms them, then the planes */
-    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), PL_SET1(pt->ox));
-    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), PL_SET1(pt->oy));
-    PL_V b1 = PL_ADD(PL_ADD(PL_SET1(pt->m10), PL_MUL(PL_SET1(pt->m1y), dy)), PL_MUL(PL_SET1(pt->m1x), dx));
-    PL_V b2 = PL_ADD(PL_ADD(PL_SET1(pt->m20), PL_MUL(PL_SET1(pt->m2y), dy)), PL_MUL(PL_SET1(pt->m2x), dx));
+    const PL_V dx = PL_SUB(PL_ADD(PL_ITOF(xi), half), PL_SET1(tri->ox));
+    const PL_V dy = PL_SUB(PL_ADD(PL_ITOF(yi), half), PL_SET1(tri->oy));
+    PL_V b1 = PL_ADD(PL_ADD(PL_SET1(tri->m10), PL_MUL(PL_SET1(tri->m1y), dy)), PL_MUL(PL_SET1(tri->m1x), dx));
+    PL_V b2 = PL_ADD(PL_ADD(PL_SET1(tri->m20), PL_MUL(PL_SET1(tri->m2y), dy)), PL_MUL(PL_SET1(tri->m2x), dx));
     if (F & RF_PERSPECTIVE) {
-        const PL_V q = PL_ADD(PL_ADD(PL_SET1(pt->q0), PL_MUL(PL_SET1(pt->qy), dy)), PL_MUL(PL_SET1(pt->qx), dx));
+        const PL_V q = PL_ADD(PL_ADD(PL_SET1(tri->q0), PL_MUL(PL_SET1(tri->qy), dy)), PL_MUL(PL_SET1(tri->qx), dx));
         const PL_V r = PL_DIV(one, q);
         b1 = PL_MUL(b1, r);
         b2 = PL_MUL(b2, r);
     }
 #define PLANE(v0, d1, d2) v3q_add(v3q_add(v3q_set(v0), v3q_scale(v3q_set(d1), b1)), v3q_scale(v3q_set(d2), b2))
-    v3q N = PLANE(pt->n0, pt->n1, pt->n2);
-    const v3q P = pt->has_p ? PLANE(pt->p0, pt->p1, pt->p2) : (v3q){zero, zero, zero};
+    /* the varyings' planes straight from the triangle: normal at
+     * off_normal, eye position (when planned) at off_position */
+    const int on = rs->plan->off_normal, op = rs->plan->off_position;
+#define AT(a, o) sr_v3(tri->a[o], tri->a[(o) + 1], tri->a[(o) + 2])
+    v3q N = PLANE(AT(v0, on), AT(d1, on), AT(d2, on));
+    const v3q P = op >= 0 ? PLANE(AT(v0, op), AT(d1, op), AT(d2, op)) : (v3q){zero, zero, zero};
+#undef AT
 #undef PLANE
     PL_M ok;
-    if (pt->renorm) {
-        N = v3q_normalize(N, v3q_set(pt->face), &ok);
+    if (rs->renormalize) {
+        N = v3q_normalize(N, v3q_set(tri->face_normal), &ok);
     } else {
         const PL_V d = v3q_dot(N, N);
         ok = PL_MAND(PL_GT(d, PL_SET1(1e-30f)), PL_LT(d, PL_SET1(1e30f)));
-        N = v3q_sel(ok, N, v3q_set(pt->face));
+        N = v3q_sel(ok, N, v3q_set(tri->face_normal));
     }
     const v3q view_inf = {zero, zero, one};
     v3q V = view_inf;
@@ -108,7 +80,7 @@ phong_batch(const sr__raster_state *rs, const sr__phong_tri *pt, PL_I xi, PL_I y
         const v3q E = {PL_XOR(P.x, minus0), PL_XOR(P.y, minus0), PL_XOR(P.z, minus0)};
         V = v3q_normalize(E, view_inf, &ok);
     }
-    v3q col = v3q_set(pt->base);
+    v3q col = v3q_set(sh->base);
     for (int i = 0; i < sh->light_count; i++) {
         col = v3q_add(col, lanes_light(sh, &sh->lights[i], N, P, V, lanes, npass, c));
     }

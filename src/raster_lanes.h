@@ -303,7 +303,7 @@ PL_FN void pq_write_group(const phong_queue *q, int g, const uint32_t *src)
 }
 
 /* Shades everything queued and writes it; the queue is then empty. */
-PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
+PL_FN void phong_drain(const sr__raster_state *rs, const sr__tri *tri, phong_queue *q, sr__counters *c,
                        const unsigned F)
 {
     if (q->n == 0) return;
@@ -315,10 +315,10 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
     uint32_t *out = fb->color ? NULL : q->rgba;
     int i = 0;
     for (; i + PQ_BATCH <= q->n; i += PQ_BATCH)
-        phong_batch2(rs, pt, PQ_LOAD2(q->x + i), PQ_LOAD2(q->y + i), ~0u >> (32 - PQ_BATCH), c, F,
+        phong_batch2(rs, tri, PQ_LOAD2(q->x + i), PQ_LOAD2(q->y + i), ~0u >> (32 - PQ_BATCH), c, F,
                      out ? out + i : NULL);
     if (i < q->n)
-        phong_batch2(rs, pt, PQ_LOAD2(q->x + i), PQ_LOAD2(q->y + i), (1u << (q->n - i)) - 1u, c, F,
+        phong_batch2(rs, tri, PQ_LOAD2(q->x + i), PQ_LOAD2(q->y + i), (1u << (q->n - i)) - 1u, c, F,
                      out ? out + i : NULL);
     if (out) {
         /* the last group's PL_W-lane read may pass the last batch's end */
@@ -333,7 +333,7 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
 }
 
 /* Queues lanes `mask` of row y (x + i in lane i). */
-PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, int x, int y,
+PL_FN void phong_push(const sr__raster_state *rs, const sr__tri *tri, phong_queue *q, int x, int y,
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     const PL_I xv = PL_ADDI(PL_SET1I(x), PL_IOTA);
@@ -353,7 +353,7 @@ PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong
     q->n += (int)PL_COUNT(mask);
     q->dst[q->ng] = rs->fb->rgba8 + ((size_t)y * (size_t)rs->fb->width + (size_t)x) * 4;
     q->mask[q->ng++] = (uint16_t)(mask | flags);
-    if (q->n > PQ_PIXELS - PL_W || q->ng == PQ_GROUPS) phong_drain(rs, pt, q, c, F);
+    if (q->n > PQ_PIXELS - PL_W || q->ng == PQ_GROUPS) phong_drain(rs, tri, q, c, F);
 }
 #undef phong_batch2
 #undef PQ_LOAD2
@@ -389,18 +389,18 @@ PL_FN bool phong_append(phong_queue *q, int x, int y, unsigned mask, PL_I *bx, P
 }
 
 /* Queues lanes `mask` of row y (x + i in lane i), shading a full batch. */
-PL_FN void phong_push(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, int x, int y,
+PL_FN void phong_push(const sr__raster_state *rs, const sr__tri *tri, phong_queue *q, int x, int y,
                       unsigned mask, sr__counters *c, const unsigned F)
 {
     PL_I bx, by;
-    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, pt, bx, by, PL_ALL, c, F, NULL);
+    if (phong_append(q, x, y, mask, &bx, &by)) phong_batch(rs, tri, bx, by, PL_ALL, c, F, NULL);
 }
 
 /* What the queue holds at the triangle's end. */
-PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, sr__counters *c,
+PL_FN void phong_drain(const sr__raster_state *rs, const sr__tri *tri, phong_queue *q, sr__counters *c,
                        const unsigned F)
 {
-    if (q->n > 0) phong_batch(rs, pt, PL_LOADUI(q->x), PL_LOADUI(q->y), (1u << q->n) - 1u, c, F, NULL);
+    if (q->n > 0) phong_batch(rs, tri, PL_LOADUI(q->x), PL_LOADUI(q->y), (1u << q->n) - 1u, c, F, NULL);
 }
 #endif
 
@@ -410,7 +410,7 @@ PL_FN void phong_drain(const sr__raster_state *rs, const sr__phong_tri *pt, phon
  * shaded).
  * Returns the lanes that passed. Masks as bits: at 16 lanes the compares
  * give k-registers, and a vector mask would go there and back. */
-PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__phong_tri *pt, phong_queue *q, float *depth, int n,
+PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__tri *tri, phong_queue *q, float *depth, int n,
                            PL_V cx, PL_V ox, PL_V zr, PL_V zx, unsigned inside, int x, int y, bool always,
                            bool lequal, bool dwrite, sr__counters *c, const unsigned F)
 {
@@ -436,7 +436,7 @@ PL_FN unsigned phong_group(const sr__raster_state *rs, const sr__phong_tri *pt, 
         PL_STOREU(dp, PL_SEL(PL_MFROMBITS(mask), z, stored));
         if (n < PL_W) memcpy(depth, tmpd, (size_t)n * sizeof(float));
     }
-    phong_push(rs, pt, q, x, y, mask, c, F);
+    phong_push(rs, tri, q, x, y, mask, c, F);
     return PL_COUNT(mask);
 }
 
@@ -451,8 +451,6 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
     const bool always = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_ALWAYS;
     const bool lequal = (F & RF_LESS) ? false : rs->depth_func == SR_DEPTH_LEQUAL;
     const bool dwrite = (F & RF_LESS) ? true : rs->depth_write;
-    sr__phong_tri pt;
-    sr__phong_tri_init(&pt, rs, tri);
     const PL_V ox = PL_SET1(tri->ox), zx = PL_SET1(tri->zx), centre = PL_ADD(PL_ITOF(PL_IOTA), PL_SET1(0.5f));
     const size_t width = (size_t)fb->width;
     phong_queue q;
@@ -480,7 +478,7 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
                 if (m) {
                     tested += PL_COUNT(m);
                     /* cover_init: no group of the walk sticks out of the row */
-                    passed += phong_group(rs, &pt, &q, dp, PL_W, cx, ox, zr, zx, m, x, y, always, lequal, dwrite, c,
+                    passed += phong_group(rs, tri, &q, dp, PL_W, cx, ox, zr, zx, m, x, y, always, lequal, dwrite, c,
                                           F);
                 }
                 e0 = PL_ADDI(e0, cv.gstep[0]);
@@ -500,13 +498,13 @@ PL_FN uint64_t rows_phong_simd(const sr__raster_state *rs, const sr__tri *tri, i
             float *drow = fb->depth + (size_t)y * width;
             for (int x = xa & ~(PL_W - 1); x <= xb; x += PL_W) {
                 const int n = fb->width - x < PL_W ? fb->width - x : PL_W;
-                passed += phong_group(rs, &pt, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), ox, zr, zx,
+                passed += phong_group(rs, tri, &q, drow + x, n, PL_ADD(PL_SET1((float)x), centre), ox, zr, zx,
                                       PL_MBITS(edge_mask(x, xa, xb)), x, y, always, lequal, dwrite, c,
                                       F);
             }
         }
     }
-    phong_drain(rs, &pt, &q, c, F);
+    phong_drain(rs, tri, &q, c, F);
     *tested_out += tested;
     return passed;
 }
