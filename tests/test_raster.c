@@ -552,7 +552,7 @@ static void test_specialised_equals_general(void **state)
     sr_vec4 col2[NV];
     for (int i = 0; i < NV; i++) col2[i] = sr_v4(col[i].z, col[i].x, 0.5f, 1);
     sr_mesh m2 = ts_mesh(NV, pos, nrm, col2, NV / 3, idx);
-  /* every SIMD level the machine has: scalar, SSE2 (4 lanes), AVX2 (8) */
+  /* every SIMD level the machine has: scalar, SSE2 (4 lanes), AVX2 (8), AVX-512 (16) */
   for (int level = SR_SIMD_NONE; level <= SR_SIMD_AVX512; level++) {
     sr_context *ctx = NULL;
     assert_int_equal(sr_context_create(&(sr_context_desc){.threads = 1, .simd = (sr_simd)level}, &ctx), SR_OK);
